@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.18)
+project(advol VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ADVOL_BUILD_TESTS "Build the Catch2 tests" ON)
+option(ADVOL_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(ADVOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(ADVOL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Debian ships FindOpenVDB.cmake outside CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenVDB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+if(ADVOL_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+endif()
+if(ADVOL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(core)
+add_subdirectory(strategies)
+add_subdirectory(experiments)
+
+if(ADVOL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ADVOL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

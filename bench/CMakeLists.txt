@@ -1,0 +1,6 @@
+file(GLOB ADVOL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(ADVOL_BENCH_SOURCES)
+  add_executable(advol_bench ${ADVOL_BENCH_SOURCES})
+  target_link_libraries(advol_bench PRIVATE advol_experiments benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(advol_bench PRIVATE ADVOL_SHARED_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+// The one point/vector type of advol. Eigen gives the arithmetic; doubles everywhere.
+#include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+#include <limits>
+#include <array>
+
+namespace advol {
+
+using Vec3 = Eigen::Vector3d;
+
+struct Box3 {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void extend(const Vec3& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  void extend(const Box3& b) { lo = lo.cwiseMin(b.lo); hi = hi.cwiseMax(b.hi); }
+  bool empty() const { return lo.x() > hi.x(); }
+  bool overlaps(const Box3& b) const {
+    return (lo.array() <= b.hi.array()).all() && (b.lo.array() <= hi.array()).all();
+  }
+  Vec3 centre() const { return 0.5 * (lo + hi); }
+  double diagonal() const { return empty() ? 0.0 : (hi - lo).norm(); }
+  Box3 inflated(double r) const { Box3 b; b.lo = lo.array() - r; b.hi = hi.array() + r; return b; }
+};
+
+}  // namespace advol

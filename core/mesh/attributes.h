@@ -1,0 +1,46 @@
+#pragma once
+// Named per-element arrays (per vertex or per tet): active flag, front id, distance, quality, ...
+// Writers dump every array as a field, so adding a diagnostic needs no writer code.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace advol {
+
+class AttributeStore {
+ public:
+  // The array called `name`, created with `fill` for every element if it does not exist yet.
+  std::vector<double>& get_or_add(const std::string& name, double fill = 0.0) {
+    auto it = arrays_.find(name);
+    if (it == arrays_.end()) it = arrays_.emplace(name, std::vector<double>(size_, fill)).first;
+    return it->second;
+  }
+  const std::vector<double>* find(const std::string& name) const {
+    auto it = arrays_.find(name);
+    return it == arrays_.end() ? nullptr : &it->second;
+  }
+  void erase(const std::string& name) { arrays_.erase(name); }
+  const std::map<std::string, std::vector<double>>& all() const { return arrays_; }
+
+  size_t size() const { return size_; }
+  void resize(size_t n) {
+    size_ = n;
+    for (auto& [name, values] : arrays_) values.resize(n, 0.0);
+  }
+  // Keep element old_index at new position map[old_index]; map[i] < 0 drops element i.
+  void remap(const std::vector<int>& map, size_t new_size) {
+    for (auto& [name, values] : arrays_) {
+      std::vector<double> kept(new_size, 0.0);
+      for (size_t i = 0; i < map.size() && i < values.size(); ++i)
+        if (map[i] >= 0) kept[map[i]] = values[i];
+      values.swap(kept);
+    }
+    size_ = new_size;
+  }
+
+ private:
+  size_t size_ = 0;
+  std::map<std::string, std::vector<double>> arrays_;
+};
+
+}  // namespace advol

@@ -1,0 +1,91 @@
+#pragma once
+// The tetrahedral mesh M: index arrays, a face-neighbour table and one incident tet per vertex
+// (see ../shared/design/ARCHITECTURE.md). Deleted tets are tombstoned and removed by compact().
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/geometry/vec3.h"
+#include "core/mesh/attributes.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace advol {
+
+using Tet = std::array<int, 4>;
+constexpr int kNoTet = -1;  // neighbour across a boundary face; vertex without tets
+
+// Local face i is the face opposite local vertex i, ordered so its normal points out of the tet
+// when the tet is positively oriented (orient3d(v0,v1,v2,v3) > 0).
+inline constexpr int kTetFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+// The six edges of a tet as pairs of local vertices.
+inline constexpr int kTetEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+struct BoundaryFace {
+  int tet;
+  int local;  // face opposite this local vertex
+};
+
+struct InvariantReport {
+  bool ok = true;
+  std::vector<std::string> problems;  // first few problems, human-readable
+  long euler_volume = 0;              // V - E + F - T over referenced elements
+  long euler_boundary = 0;            // V - E + F of the boundary surface
+  void fail(std::string what);
+};
+
+class TetMesh {
+ public:
+  std::vector<Vec3> positions;
+  std::vector<Tet> tets;
+  std::vector<Tet> neighbours;  // neighbours[t][i]: tet across local face i, or kNoTet
+  std::vector<char> tet_alive;
+  std::vector<int> vertex_tet;  // one live tet containing the vertex, or kNoTet
+  AttributeStore vertex_attributes;
+  AttributeStore tet_attributes;  // indexed by tet slot (dead slots included until compact())
+
+  int num_vertices() const { return static_cast<int>(positions.size()); }
+  int tet_slots() const { return static_cast<int>(tets.size()); }
+  int num_live_tets() const;
+  bool alive(int t) const { return tet_alive[t] != 0; }
+
+  int add_vertex(const Vec3& p);
+  // Adds a tet without touching adjacency; call rebuild_adjacency() after a batch of these.
+  int add_tet(const Tet& t);
+  void rebuild_adjacency();
+
+  // The workhorse of every local operator: kills `old_tets` and inserts `new_tets`, which must fill
+  // the same region with the same outer faces. Adjacency and vertex_tet are patched locally; the
+  // slots of the old tets are reused. Returns the slots of the new tets, in order.
+  // Throws std::logic_error if a new face matches neither a new tet nor the cavity's outer faces.
+  std::vector<int> replace_tets(const std::vector<int>& old_tets, const std::vector<Tet>& new_tets);
+
+  std::array<int, 3> face_vertices(int t, int local) const {
+    const Tet& v = tets[t];
+    return {v[kTetFace[local][0]], v[kTetFace[local][1]], v[kTetFace[local][2]]};
+  }
+  // Local index (0..3) of vertex v in tet t, or -1.
+  int local_index(int t, int v) const;
+  bool is_boundary_face(int t, int local) const { return neighbours[t][local] == kNoTet; }
+
+  std::vector<BoundaryFace> boundary_faces() const;
+  // Live tets around vertex v, found by walking the neighbour table from vertex_tet[v].
+  std::vector<int> vertex_star(int v) const;
+  // Live tets containing both a and b (the shell of edge ab); empty if there is no such edge.
+  std::vector<int> edge_shell(int a, int b) const;
+  bool is_boundary_vertex(int v) const;
+
+  // The boundary as a triangle mesh over the same vertex ids (unreferenced vertices stay unused).
+  TriMesh boundary_surface() const;
+
+  double signed_volume(int t) const;
+  double total_volume() const;
+
+  // Drops dead tets and vertices no tet uses; remaps attributes. Returns old->new vertex map.
+  std::vector<int> compact();
+
+  // Adjacency symmetry, exact positive orientation, vertex_tet, closed manifold boundary and the
+  // Euler characteristics. expected_boundary_euler < -1000 skips that check.
+  InvariantReport check_invariants(long expected_boundary_euler = 2) const;
+};
+
+}  // namespace advol

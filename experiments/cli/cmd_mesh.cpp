@@ -1,0 +1,14 @@
+// Placeholder until the subcommand is implemented.
+#include <iostream>
+
+#include "experiments/cli/commands.h"
+#include "experiments/cli/exit_codes.h"
+
+namespace advol {
+
+int cmd_mesh(const CommandArgs&) {
+  std::cerr << "advol mesh: not implemented yet\n";
+  return kExitInternal;
+}
+
+}  // namespace advol
