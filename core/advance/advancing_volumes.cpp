@@ -1,0 +1,107 @@
+#include "core/advance/advancing_volumes.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace advol {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Moves every vertex of every front one after another along its normal (thesis 3.3).
+MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std::vector<int>>& fronts,
+                         const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
+  MoveStats stats;
+  for (const auto& front : fronts) {
+    for (int v : front) {
+      const Vec3 n = boundary_vertex_normal(mesh, guard.boundary(), v);
+      if (n == Vec3::Zero()) { ++stats.undone; continue; }
+      double step = o.speed_factor * activity[v].distance;
+      if (o.max_step > 0) step = std::min(step, o.max_step);
+      guard.move(v, mesh.positions[v] + step * n, TargetCheck::kNoCrossing, stats);
+    }
+  }
+  return stats;
+}
+
+// Final step (thesis 3.6): boundary vertices within `reach` of T (all of them once converged, since
+// inactive vertices are within d) onto their closest point of T, guarded (orientation and
+// self-intersection; crossing T is allowed here, since the faces are chords of T).
+MoveStats project_boundary(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, double reach) {
+  MoveStats stats;
+  const std::vector<int> verts = guard.boundary().boundary_vertices();
+  for (int v : verts) {
+    const ClosestPoint c = closest.closest(mesh.positions[v]);
+    if (c.distance <= reach) guard.move(v, c.point, TargetCheck::kNone, stats);
+  }
+  return stats;
+}
+
+}  // namespace
+
+AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, IterationObserver* observer) {
+  const auto t_start = Clock::now();
+  AdvanceResult result;
+  result.mesh = in.start.build(in.seed, in.start_diagonal);
+  TetMesh& mesh = result.mesh;
+  MoveGuard guard(mesh, in.target, in.target_tree, o.target_edge_length, o.guard);
+  const ActivityOptions activity_options{o.inactive_threshold, o.field_tolerance};
+
+  auto smooth = [&](int passes, MoveStats& stats) {
+    for (int k = 0; k < passes; ++k) stats += in.smoother.smooth(mesh, guard);
+  };
+
+  result.stop_reason = "iteration cap";
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    IterationReport rep;
+    rep.iteration = it;
+    const double checks_before = guard.check_seconds();
+
+    auto t = Clock::now();
+    const auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options);
+    const auto fronts = find_fronts(guard.boundary(), activity);
+    rep.boundary_vertices = static_cast<int>(guard.boundary().boundary_vertices().size());
+    for (int v : guard.boundary().boundary_vertices()) {
+      rep.active_vertices += activity[v].active;
+      rep.active_by_ray += activity[v].by_ray;
+    }
+    rep.fronts = static_cast<int>(fronts.size());
+    if (fronts.empty()) {
+      result.converged = true;
+      result.stop_reason = "converged";
+      result.iterations = it - 1;
+      break;
+    }
+    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, o);
+    rep.seconds.advance = since(t);
+
+    t = Clock::now();
+    smooth(o.smoothing_after_advance, rep.smooth_moves);
+    rep.seconds.smooth = since(t);
+
+    t = Clock::now();
+    rep.refine = in.refinement.refine(mesh, o.target_edge_length);
+    mesh.compact();
+    guard.rebuild();
+    rep.seconds.refine = since(t);
+
+    t = Clock::now();
+    smooth(o.smoothing_after_refine, rep.smooth_moves);
+    rep.seconds.smooth += since(t);
+    rep.seconds.checks = guard.check_seconds() - checks_before;
+    rep.elapsed_seconds = since(t_start);
+    result.iterations = it;
+
+    if (observer && !observer->on_iteration(rep, mesh)) { result.stop_reason = "stopped by observer"; break; }
+    if (o.timeout_seconds > 0 && rep.elapsed_seconds > o.timeout_seconds) { result.stop_reason = "timeout"; break; }
+    if (o.max_tets > 0 && mesh.num_live_tets() > o.max_tets) { result.stop_reason = "tet cap"; break; }
+  }
+  if (o.project_at_end) result.projection_moves = project_boundary(mesh, guard, in.queries.closest, o.inactive_threshold);
+  mesh.compact();
+  result.seconds = since(t_start);
+  return result;
+}
+
+}  // namespace advol

@@ -1,0 +1,78 @@
+#pragma once
+// The advancing-volumes loop (thesis Chapter 3): inflate a start mesh inside T until no front is
+// active, refining and smoothing as it goes, then project the boundary onto T. Every step is a
+// strategy; every vertex move goes through the MoveGuard.
+#include <functional>
+#include <string>
+
+#include "core/advance/fronts.h"
+#include "core/advance/move_guard.h"
+#include "core/interfaces/mesh_strategies.h"
+#include "core/interfaces/target_queries.h"
+#include "core/mesh/tet_mesh.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace advol {
+
+struct AdvanceOptions {
+  double target_edge_length = 0;   // l, absolute
+  double inactive_threshold = 0;   // d, absolute
+  double field_tolerance = 0;      // error bound of the sampled distance field, absolute
+  double speed_factor = 0.5;       // step = speed_factor * distance ...
+  double max_step = 0;             // ... capped at this absolute length
+  int max_iterations = 1000;
+  double timeout_seconds = 0;      // 0 = none
+  long long max_tets = 0;          // 0 = none
+  int smoothing_after_advance = 1; // smoother passes after each advance
+  int smoothing_after_refine = 1;  // smoother passes after each refinement
+  bool project_at_end = true;
+  GuardOptions guard;
+};
+
+struct PhaseSeconds {
+  double advance = 0, refine = 0, smooth = 0, project = 0, checks = 0;
+};
+
+struct IterationReport {
+  int iteration = 0;
+  double elapsed_seconds = 0;
+  PhaseSeconds seconds;
+  int boundary_vertices = 0;
+  int active_vertices = 0;
+  int active_by_ray = 0;
+  int fronts = 0;
+  MoveStats advance_moves, smooth_moves;
+  RefineStats refine;
+};
+
+// Receives every iteration; returns false from on_iteration to stop the run (timeout, SIGINT, ...).
+class IterationObserver {
+ public:
+  virtual ~IterationObserver() = default;
+  virtual bool on_iteration(const IterationReport& report, const TetMesh& mesh) = 0;
+};
+
+struct AdvanceResult {
+  TetMesh mesh;
+  bool converged = false;
+  std::string stop_reason;  // "converged", "iteration cap", "timeout", "tet cap", "stopped by observer"
+  int iterations = 0;
+  MoveStats projection_moves;
+  double seconds = 0;
+};
+
+struct AdvanceInputs {
+  const TriMesh& target;
+  const AabbTree& target_tree;  // over face_boxes(target)
+  TargetQueries queries;
+  const StartShape& start;
+  RefinementPolicy& refinement;
+  Smoother& smoother;
+  Vec3 seed;
+  double start_diagonal;        // bbox diagonal of the start shape
+};
+
+AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& options,
+                              IterationObserver* observer);
+
+}  // namespace advol

@@ -1,0 +1,68 @@
+#include "core/advance/fronts.h"
+
+#include <tbb/parallel_for.h>
+
+namespace advol {
+
+Vec3 boundary_vertex_normal(const TetMesh& mesh, const BoundaryIndex& boundary, int v) {
+  Vec3 n = Vec3::Zero();
+  for (const int* f = boundary.umbrella_begin(v); f != boundary.umbrella_end(v); ++f) {
+    const Tri& t = boundary.face(*f);
+    const Vec3& a = mesh.positions[t[0]];
+    n += (mesh.positions[t[1]] - a).cross(mesh.positions[t[2]] - a);  // |n| = 2 * area
+  }
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
+                                              const TargetQueries& target, const ActivityOptions& options) {
+  std::vector<VertexActivity> activity(mesh.num_vertices());
+  const auto& verts = boundary.boundary_vertices();
+  // Each vertex is independent: queries run in parallel, results land in fixed slots (deterministic).
+  tbb::parallel_for(size_t(0), verts.size(), [&](size_t k) {
+    const int v = verts[k];
+    const Vec3& p = mesh.positions[v];
+    VertexActivity& a = activity[v];
+    const double sampled = target.field.signed_distance(p);
+    if (sampled > options.inactive_threshold + options.field_tolerance) {
+      a.active = true;
+      a.distance = sampled;
+      return;
+    }
+    const double exact = target.closest.closest(p).distance;
+    if (exact > options.inactive_threshold) {
+      a.active = true;
+      a.distance = exact;
+      return;
+    }
+    // Candidate for inactive: confirmed only if T is within d along the normal too.
+    const Vec3 n = boundary_vertex_normal(mesh, boundary, v);
+    if (n == Vec3::Zero()) return;
+    const RayHit hit = target.rays.first_hit(p, n, std::numeric_limits<double>::infinity());
+    if (hit.hit && hit.distance > options.inactive_threshold) {
+      a.active = true;
+      a.by_ray = true;
+      a.distance = hit.distance;
+    }
+  });
+  return activity;
+}
+
+std::vector<std::vector<int>> find_fronts(const BoundaryIndex& boundary,
+                                          const std::vector<VertexActivity>& activity) {
+  std::vector<std::vector<int>> fronts;
+  std::vector<char> seen(activity.size(), 0);
+  for (int start : boundary.boundary_vertices()) {  // ascending ids
+    if (!activity[start].active || seen[start]) continue;
+    std::vector<int> front{start};
+    seen[start] = 1;
+    for (size_t k = 0; k < front.size(); ++k)
+      for (int u : boundary.boundary_neighbours(front[k]))
+        if (activity[u].active && !seen[u]) { seen[u] = 1; front.push_back(u); }
+    fronts.push_back(std::move(front));
+  }
+  return fronts;
+}
+
+}  // namespace advol

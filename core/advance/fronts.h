@@ -1,0 +1,41 @@
+#pragma once
+// Which boundary vertices of M still move (active), how far they may go, and the fronts they form.
+#include <vector>
+
+#include "core/advance/boundary_index.h"
+#include "core/interfaces/target_queries.h"
+#include "core/mesh/tet_mesh.h"
+
+namespace advol {
+
+struct ActivityOptions {
+  double inactive_threshold = 0;  // d, absolute length
+  double field_tolerance = 0;     // how far the sampled field may be off; below d + this, ask exactly
+};
+
+struct VertexActivity {
+  bool active = false;
+  bool by_ray = false;      // kept moving because the ray along the normal is still long
+  double distance = 0;      // the distance that sets the speed (field, exact, or ray)
+};
+
+struct TargetQueries {
+  const DistanceField& field;
+  const ClosestPointQuery& closest;
+  const RayCaster& rays;
+};
+
+// Area-weighted outward normal of boundary vertex v (unit; zero if the umbrella is degenerate).
+Vec3 boundary_vertex_normal(const TetMesh& mesh, const BoundaryIndex& boundary, int v);
+
+// Activity of every vertex (inactive for interior ones), by the thesis rule: active while D(v) > d,
+// else confirmed inactive only if the ray along the normal reaches T within d.
+std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
+                                              const TargetQueries& target, const ActivityOptions& options);
+
+// Connected components of active boundary vertices over boundary edges (flood fill). Each front lists
+// its vertices in breadth-first order from its smallest vertex id; fronts are ordered by that id.
+std::vector<std::vector<int>> find_fronts(const BoundaryIndex& boundary,
+                                          const std::vector<VertexActivity>& activity);
+
+}  // namespace advol

@@ -1,0 +1,120 @@
+#include "core/advance/move_guard.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/geometry/predicates.h"
+
+namespace advol {
+
+std::vector<Box3> face_boxes(const TriMesh& mesh) {
+  std::vector<Box3> boxes(mesh.faces.size());
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int v : mesh.faces[f]) boxes[f].extend(mesh.vertices[v]);
+  return boxes;
+}
+
+MoveGuard::MoveGuard(TetMesh& mesh, const TriMesh& target, const AabbTree& target_tree, double cell_size,
+                     GuardOptions options)
+    : mesh_(mesh), target_(target), target_tree_(target_tree), cell_size_(cell_size), options_(options) {
+  rebuild();
+}
+
+void MoveGuard::rebuild() { boundary_.build(mesh_, cell_size_); }
+
+MoveOutcome MoveGuard::move(int v, const Vec3& destination, TargetCheck check, MoveStats& stats) {
+  const MoveOutcome o = move(v, destination, check);
+  if (o == MoveOutcome::kAccepted) ++stats.accepted;
+  else if (o == MoveOutcome::kBisected) ++stats.bisected;
+  else ++stats.undone;
+  return o;
+}
+
+MoveOutcome MoveGuard::move(int v, const Vec3& destination, TargetCheck check) {
+  const Vec3 start = mesh_.positions[v];
+  if (!destination.allFinite()) return MoveOutcome::kUndone;
+  const auto t0 = std::chrono::steady_clock::now();
+  struct AddElapsed {
+    double& total; std::chrono::steady_clock::time_point t0;
+    ~AddElapsed() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+  } timer{check_seconds_, t0};
+  const std::vector<int> star = mesh_.vertex_star(v);
+  Vec3 step = destination - start;
+  for (int attempt = 0; attempt <= options_.max_bisections; ++attempt, step *= 0.5) {
+    const Vec3 p = start + step;
+    if (p == start) break;
+    if (!star_stays_positive(v, p, star)) { ++refusals_.inverted; continue; }
+    if (boundary_.is_boundary_vertex(v)) {
+      if (check == TargetCheck::kNoCrossing && !umbrella_avoids_target(v, p)) { ++refusals_.target_crossing; continue; }
+      if (!umbrella_avoids_boundary(v, p)) { ++refusals_.self_intersection; continue; }
+    }
+    mesh_.positions[v] = p;
+    boundary_.update_vertex(mesh_, v);
+    return attempt == 0 ? MoveOutcome::kAccepted : MoveOutcome::kBisected;
+  }
+  return MoveOutcome::kUndone;
+}
+
+bool MoveGuard::position_is_valid(int v, const Vec3& p, TargetCheck check) const {
+  if (!p.allFinite()) return false;
+  if (!star_stays_positive(v, p, mesh_.vertex_star(v))) return false;
+  if (!boundary_.is_boundary_vertex(v)) return true;
+  if (check == TargetCheck::kNoCrossing && !umbrella_avoids_target(v, p)) return false;
+  return umbrella_avoids_boundary(v, p);
+}
+
+bool MoveGuard::star_stays_positive(int v, const Vec3& p, const std::vector<int>& star) const {
+  for (int t : star) {
+    const Tet& tet = mesh_.tets[t];
+    const Vec3* q[4];
+    for (int i = 0; i < 4; ++i) q[i] = tet[i] == v ? &p : &mesh_.positions[tet[i]];
+    if (orient3d(*q[0], *q[1], *q[2], *q[3]) <= 0) return false;
+  }
+  return true;
+}
+
+bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
+  for (const int* f = boundary_.umbrella_begin(v); f != boundary_.umbrella_end(v); ++f) {
+    const Tri& tri = boundary_.face(*f);
+    Vec3 q[3];
+    Box3 box;
+    for (int i = 0; i < 3; ++i) { q[i] = tri[i] == v ? p : mesh_.positions[tri[i]]; box.extend(q[i]); }
+    const bool clear = target_tree_.for_each_overlap(box, [&](int g) {
+      const Tri& t = target_.faces[g];
+      return !triangles_intersect(q[0], q[1], q[2], target_.vertices[t[0]], target_.vertices[t[1]],
+                                  target_.vertices[t[2]]);
+    });
+    if (!clear) return false;
+  }
+  return true;
+}
+
+bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
+  auto pos = [&](int u) -> const Vec3& { return u == v ? p : mesh_.positions[u]; };
+  for (const int* f = boundary_.umbrella_begin(v); f != boundary_.umbrella_end(v); ++f) {
+    const Tri& a = boundary_.face(*f);
+    Box3 box;
+    for (int u : a) box.extend(pos(u));
+    const bool clear = boundary_.for_each_face_near(box, [&](int g) {
+      if (g == *f) return true;
+      const Tri& b = boundary_.face(g);
+      // Shared vertices decide which exact test applies.
+      int shared[3], na = 0;
+      int a_only[3], nao = 0, b_only[3], nbo = 0;
+      for (int x : a) (std::find(b.begin(), b.end(), x) != b.end() ? shared[na++] : a_only[nao++]) = x;
+      for (int y : b) if (std::find(a.begin(), a.end(), y) == a.end()) b_only[nbo++] = y;
+      if (na == 0)
+        return !triangles_intersect(pos(a[0]), pos(a[1]), pos(a[2]), pos(b[0]), pos(b[1]), pos(b[2]));
+      if (na == 1)
+        return !triangles_sharing_vertex_intersect(pos(shared[0]), pos(a_only[0]), pos(a_only[1]),
+                                                   pos(b_only[0]), pos(b_only[1]));
+      if (na == 2)
+        return !triangles_sharing_edge_overlap(pos(shared[0]), pos(shared[1]), pos(a_only[0]), pos(b_only[0]));
+      return true;  // the same triangle twice cannot happen on a manifold boundary
+    });
+    if (!clear) return false;
+  }
+  return true;
+}
+
+}  // namespace advol
