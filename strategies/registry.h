@@ -1,13 +1,21 @@
 #pragma once
-// The names advol knows, per strategy family. Configs name strategies; a name not listed here is an
-// error before a run starts.
+// The names advol knows, per strategy family, and the factories that build a strategy from its JSON
+// spec {"name": ..., options...}. Options are read strictly (unknown keys, wrong types and
+// out-of-range values are InputErrors), so a config with a typo fails before a run starts. Each
+// factory also returns the resolved spec (every option with its value) for the run folder.
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "core/interfaces/mesh_strategies.h"
+#include "core/interfaces/target_queries.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace advol {
 
 struct StrategyInfo {
-  std::string family;  // distance_field, ray_caster, closest_point, start_shape, smoother, refinement
+  std::string family;  // distance_field, target_queries, start_shape, smoother, refinement
   std::string name;
   std::string description;
 };
@@ -16,5 +24,27 @@ const std::vector<StrategyInfo>& known_strategies();
 bool is_known_strategy(const std::string& family, const std::string& name);
 // "a, b, c": the names of one family, for error messages.
 std::string strategy_names(const std::string& family);
+
+template <class T>
+struct Made {
+  std::unique_ptr<T> strategy;
+  nlohmann::json resolved;
+};
+
+// Checks a spec without building anything heavy (for validating configs before a run).
+void validate_strategy_spec(const std::string& family, const nlohmann::json& spec);
+
+Made<StartShape> make_start_shape(const nlohmann::json& spec);
+Made<Smoother> make_smoother(const nlohmann::json& spec);
+Made<RefinementPolicy> make_refinement(const nlohmann::json& spec);
+Made<DistanceField> make_distance_field(const nlohmann::json& spec, const TriMesh& target);
+
+// Exact closest points and raycasts on T (one object serves both).
+struct ExactTargetQueries {
+  std::shared_ptr<const ClosestPointQuery> closest;
+  std::shared_ptr<const RayCaster> rays;
+  nlohmann::json resolved;
+};
+ExactTargetQueries make_target_queries(const nlohmann::json& spec, const TriMesh& target);
 
 }  // namespace advol

@@ -1,0 +1,108 @@
+#include "experiments/config/mesh_config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/io/json_options.h"
+#include "strategies/registry.h"
+
+namespace advol {
+namespace {
+
+nlohmann::json strategy_spec(JsonOptions& in, const std::string& family, const nlohmann::json& fallback) {
+  nlohmann::json spec = in.object(family);  // {} when absent
+  if (!spec.contains("name")) spec["name"] = fallback.value("name", "");
+  validate_strategy_spec(family, spec);
+  return spec;
+}
+
+}  // namespace
+
+MeshConfig parse_mesh_config(const nlohmann::json& json) {
+  MeshConfig c;
+  JsonOptions in(json, "");
+  in.string("$schema", "");  // allowed for editors; ignored
+  in.string("comment", "");
+  c.target_edge_length = in.number("target_edge_length", c.target_edge_length, 1e-4, 0.5);
+  c.inactive_threshold = in.number("inactive_threshold", c.inactive_threshold, 1e-4, 1.0);
+  c.distance_field = strategy_spec(in, "distance_field", c.distance_field);
+  c.target_queries = strategy_spec(in, "target_queries", c.target_queries);
+  c.start_shape = strategy_spec(in, "start_shape", c.start_shape);
+  c.smoother = strategy_spec(in, "smoother", c.smoother);
+  c.refinement = strategy_spec(in, "refinement", c.refinement);
+
+  JsonOptions adv(in.object("advance"), "advance");
+  c.speed_factor = adv.number("speed_factor", c.speed_factor, 1e-3, 1.0);
+  c.max_step = adv.number("max_step", c.max_step, 1e-3, 100.0);
+  c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
+  c.smoothing_after_advance = adv.integer("smoothing_after_advance", c.smoothing_after_advance, 0, 100);
+  c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
+  c.project_at_end = adv.boolean("project_at_end", c.project_at_end);
+  adv.finish();
+
+  JsonOptions lim(in.object("limits"), "limits");
+  c.max_iterations = lim.integer("max_iterations", c.max_iterations, 1, 1000000);
+  c.timeout_seconds = lim.number("timeout_seconds", c.timeout_seconds, 0, 1e7);
+  c.max_tets = lim.integer64("max_tets", c.max_tets, 0, 2000000000LL);
+  c.threads = lim.integer("threads", c.threads, 0, 1024);
+  lim.finish();
+  in.finish();
+  return c;
+}
+
+nlohmann::json MeshConfig::resolved() const {
+  auto full = [](const std::string& family, const nlohmann::json& spec) {
+    if (family == "start_shape") return make_start_shape(spec).resolved;
+    if (family == "smoother") return make_smoother(spec).resolved;
+    if (family == "refinement") return make_refinement(spec).resolved;
+    return spec;
+  };
+  return {
+      {"target_edge_length", target_edge_length},
+      {"inactive_threshold", inactive_threshold},
+      {"distance_field", distance_field},
+      {"target_queries", target_queries},
+      {"start_shape", full("start_shape", start_shape)},
+      {"smoother", full("smoother", smoother)},
+      {"refinement", full("refinement", refinement)},
+      {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_bisections", max_bisections},
+                   {"smoothing_after_advance", smoothing_after_advance},
+                   {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end}}},
+      {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
+                  {"max_tets", max_tets}, {"threads", threads}}},
+  };
+}
+
+nlohmann::json load_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw file_error(path, "cannot open config");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return nlohmann::json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw file_error(path, std::string("invalid JSON: ") + e.what());
+  }
+}
+
+void apply_override(nlohmann::json& config, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set " + assignment + ": expected key=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  nlohmann::json value;
+  try { value = nlohmann::json::parse(text); } catch (const nlohmann::json::parse_error&) { value = text; }
+  nlohmann::json* node = &config;
+  size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError("--set " + assignment + ": empty key part");
+    if (!node->is_object()) throw InputError("--set " + assignment + ": " + part + " is inside a non-object");
+    if (dot == std::string::npos) { (*node)[part] = value; break; }
+    node = &(*node)[part];
+    if (node->is_null()) *node = nlohmann::json::object();
+    start = dot + 1;
+  }
+}
+
+}  // namespace advol

@@ -1,0 +1,46 @@
+#pragma once
+// The configuration of one meshing run: every parameter of the pipeline, read strictly from JSON
+// (unknown keys, wrong types, out-of-range values and unknown strategy names are InputErrors before
+// anything runs). Lengths are relative to T's bounding-box diagonal and resolved once per surface.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace advol {
+
+struct MeshConfig {
+  double target_edge_length = 0.02;  // l, relative to the bbox diagonal
+  double inactive_threshold = 0.1;   // d, relative to l
+  nlohmann::json distance_field = {{"name", "openvdb_level_set"}};
+  nlohmann::json target_queries = {{"name", "embree"}};
+  nlohmann::json start_shape = {{"name", "icosphere"}};
+  nlohmann::json smoother = {{"name", "laplacian"}};
+  nlohmann::json refinement = {{"name", "thesis_red"}};
+  // advance
+  double speed_factor = 0.5;    // step = speed_factor * distance to T ...
+  double max_step = 1.0;        // ... at most this many l
+  int max_bisections = 5;
+  int smoothing_after_advance = 1;
+  int smoothing_after_refine = 1;
+  bool project_at_end = true;
+  // limits
+  int max_iterations = 1000;
+  double timeout_seconds = 0;  // 0: none
+  long long max_tets = 0;      // 0: none
+  int threads = 0;             // 0: all cores
+
+  // The config with every default filled in, as written beside the output.
+  nlohmann::json resolved() const;
+};
+
+// Strict parse; `source` names the config in messages.
+MeshConfig parse_mesh_config(const nlohmann::json& json);
+
+// Reads a JSON file (InputError naming the file on a parse error).
+nlohmann::json load_json_file(const std::string& path);
+
+// Applies "a.b.c=value" to a JSON object: value is parsed as JSON if it is valid JSON, else taken as a
+// string. Creates intermediate objects.
+void apply_override(nlohmann::json& config, const std::string& assignment);
+
+}  // namespace advol

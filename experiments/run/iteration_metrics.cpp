@@ -1,0 +1,56 @@
+#include "experiments/run/iteration_metrics.h"
+
+#include <tbb/parallel_for.h>
+
+#include "core/quality/mesh_quality.h"
+#include "core/quality/stats.h"
+
+namespace advol {
+
+BoundaryDistance boundary_vertex_distance(const TetMesh& mesh, const ClosestPointQuery& closest) {
+  std::vector<char> on_boundary(mesh.num_vertices(), 0);
+  for (const auto& bf : mesh.boundary_faces())
+    for (int v : mesh.face_vertices(bf.tet, bf.local)) on_boundary[v] = 1;
+  std::vector<int> verts;
+  for (int v = 0; v < mesh.num_vertices(); ++v) if (on_boundary[v]) verts.push_back(v);
+  std::vector<double> d(verts.size());
+  tbb::parallel_for(size_t(0), verts.size(), [&](size_t k) { d[k] = closest.closest(mesh.positions[verts[k]]).distance; });
+  BoundaryDistance out;
+  if (d.empty()) return out;
+  out.max = *std::max_element(d.begin(), d.end());
+  out.mean = deterministic_sum(d) / static_cast<double>(d.size());
+  return out;
+}
+
+nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, const TargetFacts& target) {
+  const MeshQuality q = mesh_quality(mesh);
+  const BoundaryDistance dist = boundary_vertex_distance(mesh, target.closest);
+  auto moves = [](const MoveStats& m) {
+    return nlohmann::json{{"accepted", m.accepted}, {"bisected", m.bisected}, {"undone", m.undone}};
+  };
+  return {
+      {"iteration", r.iteration},
+      {"elapsed_s", r.elapsed_seconds},
+      {"time_s", {{"advance", r.seconds.advance}, {"refine", r.seconds.refine}, {"smooth", r.seconds.smooth},
+                  {"checks", r.seconds.checks}}},
+      {"vertices", q.vertices},
+      {"tets", q.tets},
+      {"boundary_vertices", r.boundary_vertices},
+      {"active_vertices", r.active_vertices},
+      {"active_by_ray", r.active_by_ray},
+      {"fronts", r.fronts},
+      {"advance_moves", moves(r.advance_moves)},
+      {"smooth_moves", moves(r.smooth_moves)},
+      {"refine", {{"long_edges", r.refine.long_edges}, {"splits", r.refine.splits}, {"flips", r.refine.flips},
+                  {"postponed", r.refine.postponed}, {"unflippable", r.refine.unflippable}}},
+      {"min_sj", q.scaled_jacobian.min},
+      {"mean_sj", q.scaled_jacobian.mean},
+      {"min_dihedral_deg", q.min_dihedral_deg.min},
+      {"inverted_tets", q.inverted + q.degenerate},
+      {"max_distance_rel", target.diagonal > 0 ? dist.max / target.diagonal : 0},
+      {"mean_distance_rel", target.diagonal > 0 ? dist.mean / target.diagonal : 0},
+      {"fill_fraction", target.volume > 0 ? q.total_volume / target.volume : 0},
+  };
+}
+
+}  // namespace advol

@@ -1,0 +1,189 @@
+#include "experiments/run/mesh_run.h"
+
+#include <tbb/global_control.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "core/advance/advancing_volumes.h"
+#include "core/io/atomic_file.h"
+#include "core/io/input_error.h"
+#include "core/io/surface_reader.h"
+#include "core/io/tet_writers.h"
+#include "core/quality/mesh_quality.h"
+#include "core/quality/surface_distance.h"
+#include "core/validate/self_intersections.h"
+#include "core/validate/surface_check.h"
+#include "experiments/run/iteration_metrics.h"
+#include "strategies/registry.h"
+#include "strategies/target/seed.h"
+
+namespace advol {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+void on_sigint(int) { g_interrupted = true; }
+
+std::string stem_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  return dot != std::string::npos && (slash == std::string::npos || dot > slash) ? path.substr(0, dot) : path;
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : sep) + p;
+  return out;
+}
+
+// Writes one metrics row per iteration (flushed, so a long run can be watched) and the progress line.
+class RunObserver : public IterationObserver {
+ public:
+  RunObserver(const std::string& metrics_path, const TargetFacts& target, const MeshRunOptions& options)
+      : out_(metrics_path, std::ios::trunc), target_(target), options_(options) {
+    if (!out_) throw file_error(metrics_path, "cannot open for writing");
+  }
+  bool on_iteration(const IterationReport& report, const TetMesh& mesh) override {
+    const nlohmann::json row = iteration_metrics(report, mesh, target_);
+    out_ << row.dump() << '\n';
+    out_.flush();
+    last_ = row;
+    if (!options_.quiet && options_.progress) {
+      std::ostream& p = *options_.progress;
+      p << "iter " << std::setw(4) << report.iteration << "  active " << report.active_vertices << "/"
+        << report.boundary_vertices << "  fronts " << report.fronts << "  fill " << std::fixed
+        << std::setprecision(1) << 100.0 * row["fill_fraction"].get<double>() << "%  tets " << row["tets"]
+        << "  min SJ " << std::setprecision(3) << row["min_sj"].get<double>() << "  " << std::setprecision(1)
+        << report.elapsed_seconds << "s\n" << std::defaultfloat;
+      p.flush();
+    }
+    return !interrupt_requested();
+  }
+  const nlohmann::json& last() const { return last_; }
+
+ private:
+  std::ofstream out_;
+  TargetFacts target_;
+  MeshRunOptions options_;
+  nlohmann::json last_;
+};
+
+}  // namespace
+
+void install_interrupt_handler() { std::signal(SIGINT, on_sigint); }
+bool interrupt_requested() { return g_interrupted.load(); }
+
+void MeshRunPaths::complete() {
+  const std::string stem = stem_of(output);
+  if (metrics.empty()) metrics = stem + ".metrics.jsonl";
+  if (summary.empty()) summary = stem + ".summary.json";
+  if (config_out.empty()) config_out = stem + ".config.json";
+}
+
+MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, const MeshRunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  if (!is_tet_mesh_output_extension(paths.output))
+    throw file_error(paths.output, "unsupported output format (use .mesh, .vtu or .msh)");
+  std::unique_ptr<tbb::global_control> threads;
+  if (config.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, config.threads);
+  auto say = [&](const std::string& line) {
+    if (!options.quiet && options.progress) *options.progress << line << "\n" << std::flush;
+  };
+
+  const TriMesh target = read_surface(paths.surface);
+  const SurfaceReport report = check_surface(target);
+  if (!report.valid) throw file_error(paths.surface, "not a valid input surface: " + join(report.reasons, "; "));
+  const double diagonal = report.bbox_diagonal;
+  const double l = config.target_edge_length * diagonal;
+  const double d = config.inactive_threshold * l;
+  say("advol mesh: " + paths.surface + ": " + std::to_string(target.faces.size()) + " faces, diagonal " +
+      std::to_string(diagonal) + ", l = " + std::to_string(l));
+
+  auto field = make_distance_field(config.distance_field, target);
+  const ExactTargetQueries exact = make_target_queries(config.target_queries, target);
+  const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
+  auto start = make_start_shape(config.start_shape);
+  auto refinement = make_refinement(config.refinement);
+  auto smoother = make_smoother(config.smoother);
+  const AabbTree target_tree(face_boxes(target));
+  const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  AdvanceOptions o;
+  o.target_edge_length = l;
+  o.inactive_threshold = d;
+  // The sampled field is trilinear over voxels: trust it only beyond a voxel diagonal of the threshold.
+  o.field_tolerance = std::sqrt(3.0) * field.resolved.value("voxel_size", 0.0) * diagonal;
+  o.speed_factor = config.speed_factor;
+  o.max_step = config.max_step * l;
+  o.max_iterations = config.max_iterations;
+  o.timeout_seconds = config.timeout_seconds;
+  o.max_tets = config.max_tets;
+  o.smoothing_after_advance = config.smoothing_after_advance;
+  o.smoothing_after_refine = config.smoothing_after_refine;
+  o.project_at_end = config.project_at_end;
+  o.guard.max_bisections = config.max_bisections;
+
+  const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
+  RunObserver observer(paths.metrics, facts, options);
+  const AdvanceInputs in{target, target_tree, TargetQueries{*field.strategy, *exact.closest, *exact.rays},
+                         *start.strategy, *refinement.strategy, *smoother.strategy, seed.point, seed.distance};
+  AdvanceResult result = advance_volumes(in, o, &observer);
+
+  // The result must be valid by construction; check it anyway and never write an invalid mesh.
+  const InvariantReport inv = result.mesh.check_invariants();
+  if (!inv.ok) throw std::logic_error("final mesh fails its invariants: " + inv.problems.front());
+  const TriMesh boundary = result.mesh.boundary_surface();
+  const SelfIntersections si = find_self_intersections(boundary.vertices, boundary.faces,
+                                                       std::vector<char>(boundary.faces.size(), 1), 1);
+  if (si.pairs > 0) throw std::logic_error("final mesh boundary self-intersects (" + std::to_string(si.pairs) + " pairs)");
+
+  const MeshQuality q = mesh_quality(result.mesh);
+  const SurfaceDistance dist = surface_distance(boundary, target);
+  nlohmann::json resolved = config.resolved();
+  resolved["distance_field"] = field.resolved;
+  nlohmann::json summary = {
+      {"advol_version", ADVOL_VERSION},
+      {"surface", paths.surface},
+      {"output", paths.output},
+      {"converged", result.converged},
+      {"stop_reason", result.stop_reason},
+      {"iterations", result.iterations},
+      {"seconds", std::chrono::duration<double>(Clock::now() - t0).count()},
+      {"setup_seconds", setup_seconds},
+      {"loop_seconds", result.seconds},
+      {"target", {{"faces", target.faces.size()}, {"diagonal", diagonal}, {"volume", target.signed_volume()}}},
+      {"target_edge_length", l},
+      {"inactive_threshold", d},
+      {"seed", {{"point", {seed.point.x(), seed.point.y(), seed.point.z()}}, {"distance", seed.distance}}},
+      {"vertices", q.vertices},
+      {"tets", q.tets},
+      {"boundary_faces", boundary.faces.size()},
+      {"inverted_tets", q.inverted + q.degenerate},
+      {"scaled_jacobian", {{"min", q.scaled_jacobian.min}, {"mean", q.scaled_jacobian.mean}, {"max", q.scaled_jacobian.max}}},
+      {"min_dihedral_deg", q.min_dihedral_deg.min},
+      {"max_dihedral_deg", q.max_dihedral_deg.max},
+      {"fill_fraction", target.signed_volume() > 0 ? q.total_volume / target.signed_volume() : 0},
+      {"distance_percent_of_diagonal",
+       {{"hausdorff", dist.percent(dist.hausdorff)},
+        {"mesh_to_target_max", dist.percent(dist.mesh_to_target.max)},
+        {"mesh_to_target_mean", dist.percent(dist.mesh_to_target.mean)},
+        {"target_to_mesh_max", dist.percent(dist.target_to_mesh.max)},
+        {"target_to_mesh_mean", dist.percent(dist.target_to_mesh.mean)}}},
+      {"projection_moves", {{"accepted", result.projection_moves.accepted}, {"bisected", result.projection_moves.bisected},
+                            {"undone", result.projection_moves.undone}}},
+  };
+  write_tet_mesh(result.mesh, paths.output);
+  write_file_atomically(paths.config_out, [&](std::ostream& s) { s << resolved.dump(2) << "\n"; });
+  write_file_atomically(paths.summary, [&](std::ostream& s) { s << summary.dump(2) << "\n"; });
+  return {result.converged, summary};
+}
+
+}  // namespace advol
