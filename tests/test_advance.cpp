@@ -1,0 +1,175 @@
+// The advancing loop's parts: the move guard's refusals, activity and fronts, start shapes.
+#include <catch2/catch.hpp>
+
+#include "core/advance/fronts.h"
+#include "core/advance/move_guard.h"
+#include "mesh_builders.h"
+#include "strategies/start/icosphere_start.h"
+#include "strategies/start/single_tet_start.h"
+
+using namespace advol;
+
+namespace {
+
+// T for the guard tests: a sphere of the given radius around the origin.
+TriMesh sphere_surface(double radius, int level = 3) {
+  TriMesh s = unit_icosphere(level);
+  for (auto& v : s.vertices) v *= radius;
+  return s;
+}
+
+// A U of unit cubes (6 tets each) in one layer: cells (0,0) (1,0) (2,0) (2,1) (2,2) (1,2) (0,2).
+TetMesh u_of_cubes() {
+  TetMesh m;
+  const int cells[7][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}};
+  auto vid = [&](int x, int y, int z) {
+    const Vec3 p(x, y, z);
+    for (int v = 0; v < m.num_vertices(); ++v) if (m.positions[v] == p) return v;
+    return m.add_vertex(p);
+  };
+  for (const auto& c : cells) {
+    const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    int ids[8];
+    for (int k = 0; k < 8; ++k) ids[k] = vid(c[0] + corner[k][0], c[1] + corner[k][1], corner[k][2]);
+    const int ring[6] = {1, 2, 3, 7, 4, 5};
+    for (int k = 0; k < 6; ++k) test::add_positive_tet(m, {ids[0], ids[ring[k]], ids[ring[(k + 1) % 6]], ids[6]});
+  }
+  m.rebuild_adjacency();
+  return m;
+}
+
+bool all_positive(const TetMesh& m) {
+  for (int t = 0; t < m.tet_slots(); ++t)
+    if (m.alive(t)) {
+      const Tet& v = m.tets[t];
+      if (orient3d(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]) <= 0) return false;
+    }
+  return true;
+}
+
+// Test doubles for the target queries: distance = a function of position; rays hit at that distance.
+struct FakeTarget : DistanceField, ClosestPointQuery, RayCaster {
+  std::function<double(const Vec3&)> distance;
+  double signed_distance(const Vec3& p) const override { return distance(p); }
+  Vec3 deepest_point() const override { return Vec3::Zero(); }
+  ClosestPoint closest(const Vec3& p) const override { ClosestPoint c; c.point = p; c.distance = distance(p); c.face = 0; return c; }
+  ClosestPoint closest_within(const Vec3& p, double) const override { return closest(p); }
+  RayHit first_hit(const Vec3& o, const Vec3&, double) const override { RayHit h; h.hit = true; h.distance = distance(o); return h; }
+};
+
+}  // namespace
+
+TEST_CASE("guard refuses a move that would invert a tet, bisecting to a valid position", "[advance]") {
+  const TriMesh target = sphere_surface(10);
+  const AabbTree tree(face_boxes(target));
+  TetMesh m = test::single_tet();
+  // Vertex 3 = (0,0,1) pushed to z = -1 flips the tet; halfway (z = 0) is flat; a quarter is valid.
+  MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
+  CHECK(guard.move(3, Vec3(0, 0, -1), TargetCheck::kNoCrossing) == MoveOutcome::kBisected);
+  CHECK(m.positions[3].z() == Approx(0.5));
+  CHECK(all_positive(m));
+  CHECK(guard.refusals().inverted == 2);
+
+  TetMesh n = test::single_tet();
+  MoveGuard strict(n, target, tree, 0.5, GuardOptions{0});
+  CHECK(strict.move(3, Vec3(0, 0, -1), TargetCheck::kNoCrossing) == MoveOutcome::kUndone);
+  CHECK(n.positions[3] == Vec3(0, 0, 1));
+}
+
+TEST_CASE("guard refuses a move whose umbrella would cross the target surface", "[advance]") {
+  const TriMesh target = sphere_surface(2.0);
+  const AabbTree tree(face_boxes(target));
+  TetMesh m = test::single_tet();
+  MoveGuard guard(m, target, tree, 0.5, GuardOptions{6});
+  // Out to x = 5 crosses T (radius 2); halving lands inside.
+  const MoveOutcome o = guard.move(1, Vec3(5, 0, 0), TargetCheck::kNoCrossing);
+  CHECK(o == MoveOutcome::kBisected);
+  CHECK(m.positions[1].norm() < 2.0);
+  CHECK(guard.refusals().target_crossing > 0);
+  // Without the target check (final projection) the same move is accepted.
+  TetMesh n = test::single_tet();
+  MoveGuard free(n, target, tree, 0.5, GuardOptions{6});
+  CHECK(free.move(1, Vec3(5, 0, 0), TargetCheck::kNone) == MoveOutcome::kAccepted);
+}
+
+TEST_CASE("guard refuses a move that makes M's boundary intersect itself", "[advance]") {
+  const TriMesh target = sphere_surface(100);
+  const AabbTree tree(face_boxes(target));
+  TetMesh m = u_of_cubes();
+  REQUIRE(m.check_invariants().ok);
+  MoveGuard guard(m, target, tree, 0.5, GuardOptions{0});
+  // The inner corner (0,1,1) of the first arm, pushed across the gap into the opposite arm.
+  int v = -1;
+  for (int i = 0; i < m.num_vertices(); ++i) if (m.positions[i] == Vec3(0, 1, 1)) v = i;
+  REQUIRE(v >= 0);
+  const Vec3 into_other_arm(0.5, 2.5, 1.0);
+  CHECK_FALSE(guard.position_is_valid(v, into_other_arm, TargetCheck::kNoCrossing));
+  CHECK(guard.move(v, into_other_arm, TargetCheck::kNoCrossing) == MoveOutcome::kUndone);
+  CHECK(guard.refusals().self_intersection == 1);
+  CHECK(guard.refusals().inverted == 0);
+  // A small move into the gap is fine.
+  CHECK(guard.move(v, Vec3(0, 1.3, 1.0), TargetCheck::kNoCrossing) == MoveOutcome::kAccepted);
+  CHECK(m.check_invariants().ok);
+}
+
+TEST_CASE("a front splits in two when the vertices between its halves go inactive", "[advance]") {
+  // Three unit cubes in a row along x: boundary vertices at x = 0, 1, 2, 3.
+  TetMesh m;
+  for (int x = 0; x <= 3; ++x)
+    for (int y = 0; y <= 1; ++y)
+      for (int z = 0; z <= 1; ++z) m.add_vertex(Vec3(x, y, z));
+  auto id = [](int x, int y, int z) { return x * 4 + y * 2 + z; };
+  for (int x = 0; x < 3; ++x) {
+    const int c[8] = {id(x, 0, 0), id(x + 1, 0, 0), id(x + 1, 1, 0), id(x, 1, 0), id(x, 0, 1), id(x + 1, 0, 1), id(x + 1, 1, 1), id(x, 1, 1)};
+    const int ring[6] = {1, 2, 3, 7, 4, 5};
+    for (int k = 0; k < 6; ++k) test::add_positive_tet(m, {c[0], c[ring[k]], c[ring[(k + 1) % 6]], c[6]});
+  }
+  m.rebuild_adjacency();
+  BoundaryIndex boundary;
+  boundary.build(m, 1.0);
+  FakeTarget target;
+  const TargetQueries q{target, target, target};
+  const ActivityOptions opt{0.1, 0.0};
+
+  target.distance = [](const Vec3&) { return 1.0; };
+  auto all = classify_activity(m, boundary, q, opt);
+  CHECK(find_fronts(boundary, all).size() == 1);
+
+  // The planes x = 1 and x = 2 reach T: the two ends become separate fronts.
+  target.distance = [](const Vec3& p) { return (p.x() == 1 || p.x() == 2) ? 0.01 : 1.0; };
+  auto split = classify_activity(m, boundary, q, opt);
+  const auto fronts = find_fronts(boundary, split);
+  REQUIRE(fronts.size() == 2);
+  CHECK(fronts[0].size() == 4);
+  CHECK(fronts[1].size() == 4);
+  for (int v : fronts[0]) CHECK(m.positions[v].x() == 0);
+  for (int v : fronts[1]) CHECK(m.positions[v].x() == 3);
+
+  // A vertex that the field calls near but whose ray is still long keeps moving, at ray speed.
+  struct LongRay : FakeTarget {
+    RayHit first_hit(const Vec3&, const Vec3&, double) const override { RayHit h; h.hit = true; h.distance = 5; return h; }
+  } ray_target;
+  ray_target.distance = [](const Vec3&) { return 0.01; };
+  const TargetQueries rq{ray_target, ray_target, ray_target};
+  auto by_ray = classify_activity(m, boundary, rq, opt);
+  CHECK(by_ray[0].active);
+  CHECK(by_ray[0].by_ray);
+  CHECK(by_ray[0].distance == 5);
+}
+
+TEST_CASE("start shapes are valid balls with the requested bounding-box diagonal", "[advance]") {
+  const Vec3 centre(1, 2, 3);
+  for (int level = 0; level <= 2; ++level) {
+    IcosphereOptions o;
+    o.level = level;
+    TetMesh m = IcosphereStart(o).build(centre, 0.5);
+    INFO("level " << level);
+    CHECK(m.check_invariants().ok);
+    CHECK(m.num_live_tets() == 20 * (1 << (2 * level)));
+    CHECK(m.boundary_surface().bounding_box().diagonal() == Approx(0.5));
+    CHECK((m.boundary_surface().bounding_box().centre() - centre).norm() < 0.05);
+  }
+  TetMesh t = SingleTetStart(SingleTetOptions{}).build(centre, 0.5);
+  CHECK(t.check_invariants().ok);
+  CHECK(t.boundary_surface().bounding_box().diagonal() == Approx(0.5));
+}
