@@ -1,0 +1,72 @@
+#include "core/quality/mesh_quality.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/geometry/predicates.h"
+
+namespace advol {
+
+std::vector<TetQuality> per_tet_quality(const TetMesh& mesh) {
+  std::vector<TetQuality> q(mesh.tet_slots());
+  tbb::parallel_for(tbb::blocked_range<int>(0, mesh.tet_slots()), [&](const tbb::blocked_range<int>& r) {
+    for (int t = r.begin(); t != r.end(); ++t) {
+      if (!mesh.alive(t)) continue;
+      const Tet& v = mesh.tets[t];
+      q[t] = tet_quality(mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]], mesh.positions[v[3]]);
+    }
+  });
+  return q;
+}
+
+MeshQuality mesh_quality(const TetMesh& mesh) {
+  MeshQuality out;
+  std::vector<int> live;
+  live.reserve(mesh.tet_slots());
+  for (int t = 0; t < mesh.tet_slots(); ++t) if (mesh.alive(t)) live.push_back(t);
+  const size_t n = live.size();
+  out.tets = static_cast<long>(n);
+
+  std::vector<double> sj(n), min_dihedral(n), max_dihedral(n), radius(n), volume(n);
+  std::vector<signed char> orientation(n);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k) {
+      const Tet& v = mesh.tets[live[k]];
+      const Vec3 &a = mesh.positions[v[0]], &b = mesh.positions[v[1]], &c = mesh.positions[v[2]],
+                 &d = mesh.positions[v[3]];
+      const TetQuality q = tet_quality(a, b, c, d);
+      sj[k] = q.scaled_jacobian;
+      min_dihedral[k] = q.min_dihedral_deg;
+      max_dihedral[k] = q.max_dihedral_deg;
+      radius[k] = q.radius_ratio;
+      volume[k] = q.volume;
+      orientation[k] = static_cast<signed char>(orient3d(a, b, c, d));
+    }
+  });
+
+  std::vector<char> used(mesh.num_vertices(), 0);
+  for (int t : live) for (int v : mesh.tets[t]) used[v] = 1;
+  for (char u : used) out.vertices += u;
+
+  for (size_t k = 0; k < n; ++k) {
+    if (orientation[k] < 0) ++out.inverted;
+    else if (orientation[k] == 0) ++out.degenerate;
+    else if (sj[k] < kNearDegenerateJacobian) ++out.near_degenerate;
+  }
+  out.total_volume = deterministic_sum(volume);
+  out.scaled_jacobian = summarize(sj, kScaledJacobianRange[0], kScaledJacobianRange[1]);
+  out.min_dihedral_deg = summarize(min_dihedral, kMinDihedralRange[0], kMinDihedralRange[1]);
+  out.max_dihedral_deg = summarize(max_dihedral, kMaxDihedralRange[0], kMaxDihedralRange[1]);
+  out.radius_ratio = summarize(radius, kRadiusRatioRange[0], kRadiusRatioRange[1]);
+  return out;
+}
+
+VolumeComparison compare_volume(const MeshQuality& quality, const TriMesh& surface) {
+  VolumeComparison c;
+  c.mesh_volume = quality.total_volume;
+  c.surface_volume = surface.signed_volume();
+  c.ratio = c.surface_volume != 0 ? c.mesh_volume / c.surface_volume : 0.0;
+  return c;
+}
+
+}  // namespace advol

@@ -1,0 +1,104 @@
+#include "core/quality/tet_quality.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/mesh/tet_mesh.h"
+
+namespace advol {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+double determinant(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return (b - a).dot((c - a).cross(d - a));
+}
+
+double sign_of(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+double tet_signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return determinant(a, b, c, d) / 6.0;
+}
+
+double tet_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const double jac = determinant(a, b, c, d);
+  // Squared edge lengths, indexed like kTetEdge: 01 02 03 12 13 23.
+  const double l01 = (b - a).squaredNorm(), l02 = (c - a).squaredNorm(), l03 = (d - a).squaredNorm();
+  const double l12 = (c - b).squaredNorm(), l13 = (d - b).squaredNorm(), l23 = (d - c).squaredNorm();
+  const double corner2 = std::max({l01 * l02 * l03, l01 * l12 * l13, l02 * l12 * l23, l03 * l13 * l23});
+  // Verdict also bounds the denominator below by |J|, which keeps the value in [-sqrt2, sqrt2]
+  // when rounding makes the product of lengths smaller than the determinant.
+  const double denominator = std::max(std::sqrt(corner2), std::fabs(jac));
+  if (!(denominator > 0)) return 0.0;
+  return kSqrt2 * jac / denominator;
+}
+
+std::array<double, 6> tet_dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 p[4] = {a, b, c, d};
+  // Face normals in the kTetFace order: all outward for a positive tet, all inward for an
+  // inverted one; the angle between two of them is the same either way.
+  Vec3 n[4];
+  for (int f = 0; f < 4; ++f) {
+    const Vec3& q0 = p[kTetFace[f][0]];
+    n[f] = (p[kTetFace[f][1]] - q0).cross(p[kTetFace[f][2]] - q0);
+  }
+  std::array<double, 6> angles{};
+  for (const auto& x : n) {
+    if (x.squaredNorm() == 0) {  // a face of zero area: angles undefined, report the extremes
+      angles.fill(90.0);
+      angles[0] = 0.0;
+      angles[5] = 180.0;
+      return angles;
+    }
+  }
+  for (int e = 0; e < 6; ++e) {
+    // The edge (i,j) is shared by the faces opposite the two other vertices k and l.
+    const int i = kTetEdge[e][0], j = kTetEdge[e][1];
+    int other[2], m = 0;
+    for (int v = 0; v < 4; ++v) if (v != i && v != j) other[m++] = v;
+    const Vec3& nk = n[other[0]];
+    const Vec3& nl = n[other[1]];
+    // atan2 is accurate near 0 and 180 degrees, where acos of a dot product is not.
+    const double between_normals = std::atan2(nk.cross(nl).norm(), nk.dot(nl));
+    angles[e] = 180.0 - between_normals * (180.0 / kPi);
+  }
+  return angles;
+}
+
+double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 u = b - a, v = c - a, w = d - a;
+  const double jac = u.dot(v.cross(w));
+  // Circumcentre - a = numerator / (2J), so R = |numerator| / (2|J|); inradius r = |J| / (2S)
+  // with S the total face area; hence 3r/R = 3 J^2 / (S |numerator|).
+  const Vec3 numerator = u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u) + w.squaredNorm() * u.cross(v);
+  const double area_sum = 0.5 * (u.cross(v).norm() + v.cross(w).norm() + w.cross(u).norm() +
+                                 (c - b).cross(d - b).norm());
+  const double denominator = area_sum * numerator.norm();
+  if (jac == 0 || !(denominator > 0)) return 0.0;
+  return sign_of(jac) * std::min(1.0, 3.0 * jac * jac / denominator);
+}
+
+double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const double volume = tet_signed_volume(a, b, c, d);
+  const double edges2 = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() +
+                        (c - b).squaredNorm() + (d - b).squaredNorm() + (d - c).squaredNorm();
+  if (volume == 0 || !(edges2 > 0)) return 0.0;
+  return sign_of(volume) * std::min(1.0, 12.0 * std::cbrt(9.0 * volume * volume) / edges2);
+}
+
+TetQuality tet_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  TetQuality q;
+  q.volume = tet_signed_volume(a, b, c, d);
+  q.scaled_jacobian = tet_scaled_jacobian(a, b, c, d);
+  const auto angles = tet_dihedral_angles_deg(a, b, c, d);
+  q.min_dihedral_deg = *std::min_element(angles.begin(), angles.end());
+  q.max_dihedral_deg = *std::max_element(angles.begin(), angles.end());
+  q.radius_ratio = tet_radius_ratio(a, b, c, d);
+  q.mean_ratio = tet_mean_ratio(a, b, c, d);
+  return q;
+}
+
+}  // namespace advol
