@@ -7,9 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +16,7 @@
 #include "core/geometry/predicates.h"
 #include "core/geometry/triangle_distance.h"
 #include "core/io/input_error.h"
+#include "core/io/surface_reader.h"
 #include "strategies/target/embree_target.h"
 #include "strategies/target/openvdb_distance_field.h"
 #include "strategies/target/seed.h"
@@ -27,29 +26,8 @@ using namespace advol;
 
 namespace {
 
-// The shared models are plain "v x y z" / "f i j k" OBJ files (MANIFEST.md). A tiny local reader keeps
-// this test independent of core/io/surface_reader.h, which is being written; switch to read_surface()
-// once it lands.
-TriMesh load_obj(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  TriMesh m;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
-      Vec3 p;
-      s >> p.x() >> p.y() >> p.z();
-      m.vertices.push_back(p);
-    } else if (tag == "f") {
-      Tri f;
-      s >> f[0] >> f[1] >> f[2];
-      for (int& i : f) --i;
-      m.faces.push_back(f);
-    }
-  }
+TriMesh load(const std::string& name) {
+  TriMesh m = read_surface(test::mesh_path(name));
   REQUIRE(!m.faces.empty());
   return m;
 }
@@ -121,7 +99,7 @@ struct SphereFacts {
 const SphereFacts& sphere() {
   static const SphereFacts facts = [] {
     SphereFacts f;
-    f.mesh = load_obj(test::mesh_path("sphere.obj"));
+    f.mesh = load("sphere.obj");
     f.centre = f.mesh.bounding_box().centre();
     for (const Vec3& v : f.mesh.vertices) f.r_vertex = std::max(f.r_vertex, (v - f.centre).norm());
     f.r_face = brute_closest(f.mesh, f.centre).distance;
@@ -229,7 +207,7 @@ TEST_CASE("Embree rays on the sphere: hits at the radius, misses, ranges and sca
 TEST_CASE("Embree closest points equal a brute-force loop over all faces", "[target]") {
   for (const char* name : {"sphere.obj", "duck.obj"}) {
     INFO(name);
-    const TriMesh mesh = load_obj(test::mesh_path(name));
+    const TriMesh mesh = load(name);
     const EmbreeTarget target(mesh);
     const Box3 box = mesh.bounding_box().inflated(0.5 * mesh.bbox_diagonal());
     std::mt19937_64 rng(42);
@@ -267,6 +245,32 @@ TEST_CASE("Embree closest points equal a brute-force loop over all faces", "[tar
     });
     CHECK(parallel_mismatches == 0);
   }
+}
+
+TEST_CASE("Field lookups and rays from many threads give the serial answers", "[target]") {
+  const SphereFacts& s = sphere();
+  const OpenVdbDistanceField& field = sphere_field();
+  const EmbreeTarget& target = sphere_embree();
+  std::mt19937_64 rng(11);
+  std::vector<Vec3> points, directions;
+  for (int i = 0; i < 4000; ++i) {
+    points.push_back(s.centre + 1.2 * s.r_vertex * std::uniform_real_distribution<double>(0, 1)(rng) * random_unit(rng));
+    directions.push_back(random_unit(rng));
+  }
+  std::vector<double> depth(points.size());
+  std::vector<RayHit> hits(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    depth[i] = field.signed_distance(points[i]);
+    hits[i] = target.first_hit(points[i], directions[i], 1.0);
+  }
+  std::atomic<int> mismatches{0};
+  tbb::parallel_for(size_t(0), points.size(), [&](size_t i) {
+    const RayHit h = target.first_hit(points[i], directions[i], 1.0);
+    if (field.signed_distance(points[i]) != depth[i] || h.hit != hits[i].hit || h.face != hits[i].face ||
+        h.distance != hits[i].distance)
+      ++mismatches;
+  });
+  CHECK(mismatches == 0);
 }
 
 TEST_CASE("Embree rays through shared edges and vertices of an octahedron are confirmed in double", "[target]") {
@@ -316,7 +320,7 @@ TEST_CASE("Embree rays through shared edges and vertices of an octahedron are co
 }
 
 TEST_CASE("Duck: the deepest point is inside (field sign, exact distance and odd ray parity)", "[target]") {
-  const TriMesh mesh = load_obj(test::mesh_path("duck.obj"));
+  const TriMesh mesh = load("duck.obj");
   const OpenVdbDistanceField field(mesh);
   const EmbreeTarget target(mesh);
   const Vec3 deepest = field.deepest_point();

@@ -202,19 +202,28 @@ ClosestPoint EmbreeTarget::Impl::closest(const Vec3& p, double max_distance) con
   if (!p.allFinite() || !(max_distance >= 0)) return out;
   // Points beyond float range cannot be given to Embree; they are absurd but the answer is cheap.
   if (!float_representable(p)) return brute_force_closest(p, max_distance);
-  ClosestSearch search{&mesh, p, float_slack(p)};
-  RTCPointQuery query;
-  query.x = static_cast<float>(p.x() - centre.x());
-  query.y = static_cast<float>(p.y() - centre.y());
-  query.z = static_cast<float>(p.z() - centre.z());
-  query.time = 0.f;
-  query.radius = search_radius(max_distance, search.slack);
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(scene, &query, &context, closest_point_callback, &search);
-  const double d = std::sqrt(search.best_d2);
-  if (search.best_face >= 0 && d <= max_distance) out = {search.best_point, d, search.best_face};
-  return out;
+  // Embree visits BVH nodes in no nearest-first order, so a query from deep inside with a huge
+  // radius evaluates many far triangles before the radius shrinks. Growing radii are cheaper: a
+  // search that finds nothing within r costs little, and one that does is exact for that r.
+  const double slack = float_slack(p);
+  // Measured on buste from deep inside: 9.7 us with one unbounded search, 7.6 us growing from
+  // diagonal/256 by 4x.
+  const double first_radius = diagonal > 0 ? diagonal / 256 : max_distance;  // (a point-like T: one search)
+  for (double r = std::min(max_distance, first_radius);; r = std::min(max_distance, 4 * r)) {
+    ClosestSearch search{&mesh, p, slack};
+    RTCPointQuery query;
+    query.x = static_cast<float>(p.x() - centre.x());
+    query.y = static_cast<float>(p.y() - centre.y());
+    query.z = static_cast<float>(p.z() - centre.z());
+    query.time = 0.f;
+    query.radius = search_radius(r, slack);
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(scene, &query, &context, closest_point_callback, &search);
+    const double d = std::sqrt(search.best_d2);
+    if (search.best_face >= 0 && d <= r) return {search.best_point, d, search.best_face};
+    if (r >= max_distance) return out;
+  }
 }
 
 // Decides in double the faces around `face` (those sharing one of its vertices, itself included)
