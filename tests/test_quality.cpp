@@ -362,5 +362,7 @@ TEST_CASE("advol quality: text, JSON keys, --surface and exit codes", "[quality]
   CHECK(test::run_advol("quality '" + dir.file("missing.mesh") + "'", out) == 2);
   CHECK(test::run_advol("quality '" + dir.file("grid.mesh") + "' --bogus", out) == 2);
   CHECK(test::run_advol("quality '" + dir.file("grid.mesh") + "' --spacing -1", out) == 2);
+  CHECK(test::run_advol("quality '" + dir.file("grid.mesh") + "' --samples-per-face 2.5", out) == 2);
+  CHECK(test::run_advol("quality '" + dir.file("grid.mesh") + "' --surface '" + dir.file("grid.obj") + "' --spacing 0.5", out) == 0);
   CHECK(test::run_advol("quality '" + dir.file("grid.mesh") + "' --surface '" + dir.file("missing.obj") + "'", out) == 2);
 }

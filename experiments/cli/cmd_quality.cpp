@@ -92,7 +92,10 @@ int cmd_quality(const CommandArgs& argv) {
   const std::string& path = args.positionals().front();
   SurfaceSampling sampling;
   sampling.spacing = parse_number(args, "--spacing", 0.0, 0.0);
-  sampling.samples_per_face = static_cast<int>(parse_number(args, "--samples-per-face", 20, 1));
+  const double per_face = parse_number(args, "--samples-per-face", 20, 1);
+  if (per_face != std::floor(per_face) || per_face > 1e6)
+    throw InputError("option --samples-per-face: expected an integer between 1 and 1000000");
+  sampling.samples_per_face = static_cast<int>(per_face);
 
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
