@@ -1,8 +1,11 @@
 #include "strategies/registry.h"
 
 #include "core/io/json_options.h"
+#include "strategies/refinement/longest_edge_refinement.h"
 #include "strategies/refinement/no_refinement.h"
+#include "strategies/refinement/thesis_red_refinement.h"
 #include "strategies/smoothing/laplacian_smoother.h"
+#include "strategies/smoothing/quality_smoother.h"
 #include "strategies/start/icosphere_start.h"
 #include "strategies/start/single_tet_start.h"
 #include "strategies/target/embree_target.h"
@@ -49,6 +52,9 @@ const std::vector<StrategyInfo>& known_strategies() {
       {"start_shape", "icosphere", "ball of tets around a subdivided icosahedron (level, scale)"},
       {"start_shape", "single_tet", "one regular tet (scale)"},
       {"smoother", "laplacian", "the thesis's: boundary to boundary-neighbour mean + reprojection, interior to neighbour mean"},
+      {"smoother", "quality", "barrier-energy descent on mean ratio; boundary moves tangentially (front fairing)"},
+      {"refinement", "thesis_red", "the thesis's: red refinement around edges > l, repaired with 2-2/4-4 flips"},
+      {"refinement", "longest_edge", "longest-edge bisection of every tet with an edge > l"},
       {"refinement", "none", "no refinement"},
   };
   return list;
@@ -86,8 +92,13 @@ Made<Smoother> make_smoother(const nlohmann::json& spec) {
   JsonOptions in(spec, "smoother");
   const std::string name = spec_name("smoother", spec, in);
   Made<Smoother> made;
-  const auto o = LaplacianOptions::read(in);
-  made = {std::make_unique<LaplacianSmoother>(o), with_name(name, o.to_json())};
+  if (name == "quality") {
+    const auto o = QualitySmootherOptions::read(in);
+    made = {std::make_unique<QualitySmoother>(o), with_name(name, o.to_json())};
+  } else {
+    const auto o = LaplacianOptions::read(in);
+    made = {std::make_unique<LaplacianSmoother>(o), with_name(name, o.to_json())};
+  }
   in.finish();
   return made;
 }
@@ -95,7 +106,16 @@ Made<Smoother> make_smoother(const nlohmann::json& spec) {
 Made<RefinementPolicy> make_refinement(const nlohmann::json& spec) {
   JsonOptions in(spec, "refinement");
   const std::string name = spec_name("refinement", spec, in);
-  Made<RefinementPolicy> made{std::make_unique<NoRefinement>(), with_name(name, nlohmann::json::object())};
+  Made<RefinementPolicy> made;
+  if (name == "thesis_red") {
+    const auto o = ThesisRedOptions::read(in);
+    made = {std::make_unique<ThesisRedRefinement>(o), with_name(name, o.to_json())};
+  } else if (name == "longest_edge") {
+    const auto o = LongestEdgeRefinementOptions::read(in);
+    made = {std::make_unique<LongestEdgeRefinement>(o), with_name(name, o.to_json())};
+  } else {
+    made = {std::make_unique<NoRefinement>(), with_name(name, nlohmann::json::object())};
+  }
   in.finish();
   return made;
 }

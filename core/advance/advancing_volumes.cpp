@@ -10,6 +10,14 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Mean length of the boundary edges at v: the local size that bounds a safe step.
+double mean_boundary_edge(const TetMesh& mesh, const BoundaryIndex& boundary, int v) {
+  const std::vector<int> ring = boundary.boundary_neighbours(v);
+  double sum = 0;
+  for (int u : ring) sum += (mesh.positions[u] - mesh.positions[v]).norm();
+  return ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
+}
+
 // Moves every vertex of every front one after another along its normal (thesis 3.3).
 MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std::vector<int>>& fronts,
                          const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
@@ -20,6 +28,7 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       if (n == Vec3::Zero()) { ++stats.undone; continue; }
       double step = o.speed_factor * activity[v].distance;
       if (o.max_step > 0) step = std::min(step, o.max_step);
+      if (o.max_step_local > 0) step = std::min(step, o.max_step_local * mean_boundary_edge(mesh, guard.boundary(), v));
       guard.move(v, mesh.positions[v] + step * n, TargetCheck::kNoCrossing, stats);
     }
   }

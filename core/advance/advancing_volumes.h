@@ -20,6 +20,7 @@ struct AdvanceOptions {
   double field_tolerance = 0;      // error bound of the sampled distance field, absolute
   double speed_factor = 0.5;       // step = speed_factor * distance ...
   double max_step = 0;             // ... capped at this absolute length
+  double max_step_local = 0;       // ... and at this fraction of the vertex's mean edge length (0: off)
   int max_iterations = 1000;
   double timeout_seconds = 0;      // 0 = none
   long long max_tets = 0;          // 0 = none

@@ -128,11 +128,13 @@ std::vector<int> TetMesh::replace_tets(const std::vector<int>& old_tets,
         if (o.tet != kNoTet) neighbours[o.tet][o.local] = slots[a];
         break;
       }
-      if (!glued) throw std::logic_error("replace_tets: a new face matches no face of the cavity");
+      // Unmatched: a new boundary face (boundary faces of the cavity may be re-triangulated, as by a
+      // split of a boundary edge or a 2-2 flip). It stays kNoTet.
     }
   }
+  // Faces shared with the rest of the mesh must be matched exactly, or the mesh would not conform.
   for (const auto& o : outer)
-    if (!o.used) throw std::logic_error("replace_tets: the new tets leave a cavity face uncovered");
+    if (!o.used && o.tet != kNoTet) throw std::logic_error("replace_tets: the new tets leave an interior cavity face uncovered");
   for (int v : removed_vertices) vertex_tet[v] = kNoTet;
   for (size_t a = 0; a < slots.size(); ++a)
     for (int v : tets[slots[a]]) vertex_tet[v] = slots[a];

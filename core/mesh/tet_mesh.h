@@ -54,9 +54,12 @@ class TetMesh {
   void rebuild_adjacency();
 
   // The workhorse of every local operator: kills `old_tets` and inserts `new_tets`, which must fill
-  // the same region with the same outer faces. Adjacency and vertex_tet are patched locally; the
-  // slots of the old tets are reused. Returns the slots of the new tets, in order.
-  // Throws std::logic_error if a new face matches neither a new tet nor the cavity's outer faces.
+  // the same region. Faces the cavity shares with other tets must reappear exactly; faces on M's
+  // boundary may be re-triangulated (boundary edge split, 2-2 flip): a new face that matches nothing
+  // becomes a boundary face. Adjacency and vertex_tet are patched locally; the slots of the old tets
+  // are reused. Returns the slots of the new tets, in order.
+  // Throws std::logic_error if an interior cavity face is left uncovered. The caller checks geometry
+  // (orientation, and that re-triangulated boundary faces cover the same surface).
   std::vector<int> replace_tets(const std::vector<int>& old_tets, const std::vector<Tet>& new_tets);
 
   std::array<int, 3> face_vertices(int t, int local) const {

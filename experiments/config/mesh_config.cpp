@@ -34,6 +34,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   JsonOptions adv(in.object("advance"), "advance");
   c.speed_factor = adv.number("speed_factor", c.speed_factor, 1e-3, 1.0);
   c.max_step = adv.number("max_step", c.max_step, 1e-3, 100.0);
+  c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
   c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
   c.smoothing_after_advance = adv.integer("smoothing_after_advance", c.smoothing_after_advance, 0, 100);
   c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
@@ -65,7 +66,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"start_shape", full("start_shape", start_shape)},
       {"smoother", full("smoother", smoother)},
       {"refinement", full("refinement", refinement)},
-      {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_bisections", max_bisections},
+      {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
                    {"smoothing_after_advance", smoothing_after_advance},
                    {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},

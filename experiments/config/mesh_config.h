@@ -19,6 +19,7 @@ struct MeshConfig {
   // advance
   double speed_factor = 0.5;    // step = speed_factor * distance to T ...
   double max_step = 1.0;        // ... at most this many l
+  double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
   int max_bisections = 5;
   int smoothing_after_advance = 1;
   int smoothing_after_refine = 1;

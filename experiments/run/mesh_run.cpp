@@ -123,6 +123,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.field_tolerance = std::sqrt(3.0) * field.resolved.value("voxel_size", 0.0) * diagonal;
   o.speed_factor = config.speed_factor;
   o.max_step = config.max_step * l;
+  o.max_step_local = config.max_step_local;
   o.max_iterations = config.max_iterations;
   o.timeout_seconds = config.timeout_seconds;
   o.max_tets = config.max_tets;

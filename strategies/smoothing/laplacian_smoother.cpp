@@ -3,8 +3,7 @@
 #include <algorithm>
 
 #include "core/advance/move_guard.h"
-#include "core/geometry/aabb_tree.h"
-#include "core/geometry/triangle_distance.h"
+#include "strategies/smoothing/surface_projector.h"
 
 namespace advol {
 
@@ -29,21 +28,7 @@ MoveStats LaplacianSmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   MoveStats stats;
   const BoundaryIndex& boundary = guard.boundary();
   // The pre-smoothing boundary, to project smoothed boundary vertices back onto (limits shrinkage).
-  TriMesh before;
-  before.vertices = mesh.positions;
-  for (int f = 0; f < boundary.num_faces(); ++f) before.faces.push_back(boundary.face(f));
-  const AabbTree before_tree(face_boxes(before));
-  auto onto_before = [&](const Vec3& p) {
-    double best2 = 0;
-    const int f = before_tree.nearest(p, [&](int g) {
-      const Tri& t = before.faces[g];
-      return point_triangle_distance_squared(p, before.vertices[t[0]], before.vertices[t[1]], before.vertices[t[2]]);
-    }, &best2);
-    if (f < 0) return p;
-    const Tri& t = before.faces[f];
-    return closest_point_on_triangle(p, before.vertices[t[0]], before.vertices[t[1]], before.vertices[t[2]]);
-  };
-
+  const SurfaceProjector before(mesh, boundary);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (mesh.vertex_tet[v] == kNoTet) continue;
     const bool on_boundary = boundary.is_boundary_vertex(v);
@@ -54,7 +39,7 @@ MoveStats LaplacianSmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     for (int u : ring) mean += mesh.positions[u];
     mean /= static_cast<double>(ring.size());
     Vec3 target = mesh.positions[v] + options_.relaxation * (mean - mesh.positions[v]);
-    if (on_boundary) target = onto_before(target);
+    if (on_boundary) target = before.project(target);
     guard.move(v, target, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
   }
   return stats;

@@ -1,0 +1,97 @@
+#include "strategies/smoothing/quality_smoother.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/advance/fronts.h"
+#include "core/advance/move_guard.h"
+#include "core/quality/tet_quality.h"
+#include "strategies/smoothing/surface_projector.h"
+
+namespace advol {
+
+QualitySmootherOptions QualitySmootherOptions::read(JsonOptions& in) {
+  QualitySmootherOptions o;
+  o.exponent = in.number("exponent", o.exponent, 0.5, 8.0);
+  o.steps_per_vertex = in.integer("steps_per_vertex", o.steps_per_vertex, 1, 20);
+  o.initial_step = in.number("initial_step", o.initial_step, 1e-3, 1.0);
+  o.line_search_halvings = in.integer("line_search_halvings", o.line_search_halvings, 0, 30);
+  o.smooth_boundary = in.boolean("smooth_boundary", o.smooth_boundary);
+  return o;
+}
+
+double star_energy(const TetMesh& mesh, const std::vector<int>& star, int v, const Vec3& p, double exponent) {
+  double e = 0;
+  for (int t : star) {
+    const Tet& tet = mesh.tets[t];
+    const Vec3* q[4];
+    for (int i = 0; i < 4; ++i) q[i] = tet[i] == v ? &p : &mesh.positions[tet[i]];
+    const double r = tet_mean_ratio(*q[0], *q[1], *q[2], *q[3]);
+    if (!(r > 0)) return std::numeric_limits<double>::infinity();
+    e += std::pow(1.0 / r, exponent);
+  }
+  return e;
+}
+
+namespace {
+
+double mean_edge_length(const TetMesh& mesh, const std::vector<int>& star, int v) {
+  double sum = 0;
+  int n = 0;
+  for (int t : star)
+    for (int u : mesh.tets[t])
+      if (u != v) { sum += (mesh.positions[u] - mesh.positions[v]).norm(); ++n; }
+  return n ? sum / n : 0.0;
+}
+
+}  // namespace
+
+MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
+  MoveStats stats;
+  const BoundaryIndex& boundary = guard.boundary();
+  const SurfaceProjector before(mesh, boundary);
+  const double p_exp = options_.exponent;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.vertex_tet[v] == kNoTet) continue;
+    const bool on_boundary = boundary.is_boundary_vertex(v);
+    if (on_boundary && !options_.smooth_boundary) continue;
+    const std::vector<int> star = mesh.vertex_star(v);
+    const double h_edge = mean_edge_length(mesh, star, v);
+    if (!(h_edge > 0)) continue;
+    const Vec3 normal = on_boundary ? boundary_vertex_normal(mesh, boundary, v) : Vec3::Zero();
+    for (int step = 0; step < options_.steps_per_vertex; ++step) {
+      const Vec3 x = mesh.positions[v];
+      const double e0 = star_energy(mesh, star, v, x, p_exp);
+      if (!std::isfinite(e0)) break;
+      // Central-difference gradient (the star is small; an analytic gradient would save little).
+      const double h = 1e-4 * h_edge;
+      Vec3 g;
+      for (int a = 0; a < 3; ++a) {
+        Vec3 xp = x, xm = x;
+        xp[a] += h;
+        xm[a] -= h;
+        g[a] = (star_energy(mesh, star, v, xp, p_exp) - star_energy(mesh, star, v, xm, p_exp)) / (2 * h);
+      }
+      if (!g.allFinite()) break;
+      Vec3 dir = -g;
+      if (on_boundary) dir -= dir.dot(normal) * normal;  // stay in the tangent plane
+      const double len = dir.norm();
+      if (!(len > 0)) break;
+      dir /= len;
+      double alpha = options_.initial_step * h_edge;
+      bool moved = false;
+      for (int k = 0; k <= options_.line_search_halvings && !moved; ++k, alpha *= 0.5) {
+        Vec3 cand = x + alpha * dir;
+        if (on_boundary) cand = before.project(cand);
+        if (star_energy(mesh, star, v, cand, p_exp) >= e0) continue;
+        const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
+        moved = o != MoveOutcome::kUndone;
+        if (!moved) break;  // refused for a reason the energy cannot see (intersection): give up here
+      }
+      if (!moved) break;
+    }
+  }
+  return stats;
+}
+
+}  // namespace advol

@@ -1,0 +1,40 @@
+#pragma once
+// Smoother "quality": optimises shapes instead of averaging positions. Each vertex takes a descent step
+// on a barrier energy of its star, sum over its tets of (1 / mean_ratio)^p, which grows without bound as
+// a tet flattens (so the worst tets dominate and none may degenerate). Boundary vertices move only within
+// their tangent plane and are put back onto the pre-smoothing boundary, so the front cannot crumple or
+// shrink. Backtracking line search on the energy; every move guarded.
+#include <nlohmann/json.hpp>
+
+#include "core/interfaces/mesh_strategies.h"
+#include "core/io/json_options.h"
+
+namespace advol {
+
+struct QualitySmootherOptions {
+  double exponent = 2.0;         // p of the barrier energy
+  int steps_per_vertex = 1;      // descent steps per vertex per pass
+  double initial_step = 0.3;     // first trial step, as a fraction of the star's mean edge length
+  int line_search_halvings = 6;
+  bool smooth_boundary = true;
+  static QualitySmootherOptions read(JsonOptions& in);
+  nlohmann::json to_json() const {
+    return {{"exponent", exponent}, {"steps_per_vertex", steps_per_vertex}, {"initial_step", initial_step},
+            {"line_search_halvings", line_search_halvings}, {"smooth_boundary", smooth_boundary}};
+  }
+};
+
+class QualitySmoother : public Smoother {
+ public:
+  explicit QualitySmoother(QualitySmootherOptions o) : options_(o) {}
+  MoveStats smooth(TetMesh& mesh, MoveGuard& guard) override;
+
+ private:
+  QualitySmootherOptions options_;
+};
+
+// The barrier energy of v's star with v at p: sum of (1/mean_ratio)^exponent, +inf if any tet is not
+// positive.
+double star_energy(const TetMesh& mesh, const std::vector<int>& star, int v, const Vec3& p, double exponent);
+
+}  // namespace advol
