@@ -1,0 +1,63 @@
+#include "core/ops/longest_edge_bisection.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "core/ops/edge_split.h"
+
+namespace advol {
+namespace {
+
+struct Candidate {
+  double squared_length;
+  std::array<int, 2> edge;  // sorted ids
+  bool operator<(const Candidate& o) const {
+    if (squared_length != o.squared_length) return squared_length > o.squared_length;
+    return edge < o.edge;
+  }
+  bool operator==(const Candidate& o) const { return edge == o.edge; }
+};
+
+}  // namespace
+
+LongestEdgeStats longest_edge_bisection(TetMesh& mesh, double max_edge_length, const LongestEdgeOptions& options) {
+  if (!(max_edge_length > 0) || !std::isfinite(max_edge_length))
+    throw std::invalid_argument("longest_edge_bisection: max_edge_length must be positive and finite");
+  const double max_squared = max_edge_length * max_edge_length;
+  LongestEdgeStats stats;
+  for (int pass = 0; pass < options.max_passes; ++pass) {
+    std::vector<Candidate> candidates;
+    for (int t = 0; t < mesh.tet_slots(); ++t) {
+      if (!mesh.alive(t)) continue;
+      const Tet& v = mesh.tets[t];
+      Candidate best{-1.0, {0, 0}};
+      for (const auto& e : kTetEdge) {
+        Candidate c{(mesh.positions[v[e[0]]] - mesh.positions[v[e[1]]]).squaredNorm(),
+                    {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}};
+        if (best.squared_length < 0 || c < best) best = c;
+      }
+      if (best.squared_length > max_squared) candidates.push_back(best);
+    }
+    if (candidates.empty()) break;
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    stats.long_edges += static_cast<long long>(candidates.size());
+    ++stats.passes;
+    long long split_this_pass = 0;
+    for (const Candidate& c : candidates) {
+      // Earlier splits of this pass never remove another candidate edge: only the split edge goes.
+      const OpResult r = split_edge(mesh, c.edge[0], c.edge[1]);
+      if (!r) { ++stats.refused_splits; continue; }
+      ++split_this_pass;
+    }
+    stats.splits += split_this_pass;
+    stats.new_vertices += split_this_pass;
+    if (split_this_pass == 0) break;  // everything left is refused: stop rather than spin
+  }
+  return stats;
+}
+
+}  // namespace advol

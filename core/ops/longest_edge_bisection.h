@@ -1,0 +1,30 @@
+#pragma once
+// Longest-edge bisection: the simpler, flip-free alternative to red refinement (later the
+// refinement policy "longest_edge"). Each pass takes the longest edge of every tet whose longest
+// edge exceeds l and splits those edges at their midpoints, longest first; passes repeat until no
+// tet has an edge longer than l. Splits never create an edge longer than the longest one they cut
+// across, so the longest edge of the mesh never grows.
+//
+// Deterministic: ties in length are broken by the sorted vertex ids of the edge; candidates are
+// split in (length descending, ids ascending) order.
+#include "core/mesh/tet_mesh.h"
+
+namespace advol {
+
+struct LongestEdgeOptions {
+  int max_passes = 1000;  // a safety cap; each pass at least halves every current longest edge
+};
+
+struct LongestEdgeStats {
+  long long passes = 0;
+  long long long_edges = 0;      // candidate edges (longest of some tet and > l), summed over passes
+  long long splits = 0;
+  long long refused_splits = 0;
+  long long new_vertices = 0;
+};
+
+// Throws std::invalid_argument if max_edge_length is not a positive finite number.
+LongestEdgeStats longest_edge_bisection(TetMesh& mesh, double max_edge_length,
+                                        const LongestEdgeOptions& options = {});
+
+}  // namespace advol
