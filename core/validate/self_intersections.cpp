@@ -11,10 +11,14 @@
 namespace advol {
 namespace {
 
-// True if p and q are strictly on the same side of the plane through t0, t1, t2 (false if flat).
+// True if p and q (and r) are strictly on the same side of the plane through t0, t1, t2 (false if
+// that triangle is flat).
 bool strictly_one_side(const Vec3& t0, const Vec3& t1, const Vec3& t2, const Vec3& p, const Vec3& q) {
   const int sp = orient3d(t0, t1, t2, p);
   return sp != 0 && sp == orient3d(t0, t1, t2, q);
+}
+bool strictly_one_side(const Vec3& t0, const Vec3& t1, const Vec3& t2, const Vec3& p, const Vec3& q, const Vec3& r) {
+  return strictly_one_side(t0, t1, t2, p, q) && orient3d(t0, t1, t2, r) == orient3d(t0, t1, t2, p);
 }
 
 bool faces_intersect(const std::vector<Vec3>& v, const Tri& a, const Tri& b) {
@@ -24,6 +28,10 @@ bool faces_intersect(const std::vector<Vec3>& v, const Tri& a, const Tri& b) {
       if (a[i] == b[j]) { in_a[shared] = i; in_b[shared] = j; ++shared; }
   switch (shared) {
     case 0:
+      // Same exact shortcut: a triangle strictly on one side of the other's plane misses it.
+      if (strictly_one_side(v[a[0]], v[a[1]], v[a[2]], v[b[0]], v[b[1]], v[b[2]]) ||
+          strictly_one_side(v[b[0]], v[b[1]], v[b[2]], v[a[0]], v[a[1]], v[a[2]]))
+        return false;
       return triangles_intersect(v[a[0]], v[a[1]], v[a[2]], v[b[0]], v[b[1]], v[b[2]]);
     case 1: {
       const int i = in_a[0], j = in_b[0];

@@ -47,11 +47,11 @@ void print_text(const std::string& path, const SurfaceReport& r, double seconds)
             << "vertex-manifold:  " << yes_no(r.vertex_manifold) << " (" << r.nonmanifold_vertices
             << " non-manifold vertices)\n"
             << "oriented:         " << yes_no(r.oriented) << " (" << r.misoriented_edges << " misoriented edges)\n"
-            << "outward:          " << (r.outward ? yes_no(*r.outward) : std::string("undefined (not closed and oriented)"))
+            << "outward:          " << (r.outward ? yes_no(*r.outward) : std::string("undefined (needs a closed, oriented surface)"))
             << " (signed volume " << number(r.signed_volume) << ")\n"
             << "components:       " << r.components << "\n"
             << "euler char.:      " << r.euler_characteristic << "\n"
-            << "genus:            " << (r.genus ? number(*r.genus) : std::string("undefined (not closed and manifold)")) << "\n"
+            << "genus:            " << (r.genus ? number(*r.genus) : std::string("undefined (needs a closed, manifold surface)")) << "\n"
             << "degenerate faces: " << r.degenerate_faces << " (repeated index " << r.degenerate_index << ", zero area "
             << r.degenerate_area << ")\n"
             << "self-intersect.:  "
