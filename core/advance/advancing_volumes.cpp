@@ -23,13 +23,20 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
                          const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
   MoveStats stats;
   for (const auto& front : fronts) {
-    for (int v : front) {
+    // Directions and steps are taken from the front as it stands before any of its vertices moves:
+    // normals recomputed after each neighbour's move would feed back and wrinkle the front.
+    std::vector<Vec3> destination(front.size());
+    for (size_t k = 0; k < front.size(); ++k) {
+      const int v = front[k];
       const Vec3 n = boundary_vertex_normal(mesh, guard.boundary(), v);
-      if (n == Vec3::Zero()) { ++stats.undone; continue; }
       double step = o.speed_factor * activity[v].distance;
       if (o.max_step > 0) step = std::min(step, o.max_step);
       if (o.max_step_local > 0) step = std::min(step, o.max_step_local * mean_boundary_edge(mesh, guard.boundary(), v));
-      guard.move(v, mesh.positions[v] + step * n, TargetCheck::kNoCrossing, stats);
+      destination[k] = mesh.positions[v] + step * n;
+    }
+    for (size_t k = 0; k < front.size(); ++k) {
+      if (destination[k] != mesh.positions[front[k]]) guard.move(front[k], destination[k], TargetCheck::kNoCrossing, stats);
+      else ++stats.undone;
     }
   }
   return stats;
@@ -69,7 +76,23 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     const double checks_before = guard.check_seconds();
 
     auto t = Clock::now();
-    const auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options);
+    auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options);
+    if (o.freeze_after_stalled_iterations > 0) {
+      // Progress = the vertex's distance to T shrinking by 1% of its best so far; smoothing can undo an
+      // advance, so a vertex may move every iteration and still make none.
+      std::vector<double>& stalled = mesh.vertex_attributes.get_or_add("stalled_iterations");
+      std::vector<double>& best = mesh.vertex_attributes.get_or_add("best_distance", 0.0);
+      for (int v = 0; v < mesh.num_vertices(); ++v) {
+        if (!activity[v].active) continue;
+        if (best[v] <= 0 || activity[v].distance < 0.99 * best[v]) {
+          best[v] = activity[v].distance;
+          stalled[v] = 0;
+        } else if (++stalled[v] >= o.freeze_after_stalled_iterations) {
+          activity[v].active = false;
+          ++rep.frozen_vertices;
+        }
+      }
+    }
     const auto fronts = find_fronts(guard.boundary(), activity);
     rep.boundary_vertices = static_cast<int>(guard.boundary().boundary_vertices().size());
     for (int v : guard.boundary().boundary_vertices()) {
@@ -77,6 +100,13 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       rep.active_by_ray += activity[v].by_ray;
     }
     rep.fronts = static_cast<int>(fronts.size());
+    // Published for the smoother (front fairing) and the VTU output.
+    std::vector<double>& active = mesh.vertex_attributes.get_or_add("active");
+    std::vector<double>& distance = mesh.vertex_attributes.get_or_add("distance_to_target");
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      active[v] = activity[v].active ? 1.0 : 0.0;
+      distance[v] = activity[v].distance;
+    }
     if (fronts.empty()) {
       result.converged = true;
       result.stop_reason = "converged";

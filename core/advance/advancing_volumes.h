@@ -21,6 +21,10 @@ struct AdvanceOptions {
   double speed_factor = 0.5;       // step = speed_factor * distance ...
   double max_step = 0;             // ... capped at this absolute length
   double max_step_local = 0;       // ... and at this fraction of the vertex's mean edge length (0: off)
+  // A front vertex that makes no progress (moves less than 1% of its step) this many iterations in a
+  // row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
+  // forever. 0 = never (the thesis's behaviour).
+  int freeze_after_stalled_iterations = 0;
   int max_iterations = 1000;
   double timeout_seconds = 0;      // 0 = none
   long long max_tets = 0;          // 0 = none
@@ -41,6 +45,7 @@ struct IterationReport {
   int boundary_vertices = 0;
   int active_vertices = 0;
   int active_by_ray = 0;
+  int frozen_vertices = 0;
   int fronts = 0;
   MoveStats advance_moves, smooth_moves;
   RefineStats refine;

@@ -21,6 +21,7 @@ struct MeshConfig {
   double max_step = 1.0;        // ... at most this many l
   double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
   int max_bisections = 5;
+  int freeze_after_stalled_iterations = 0;  // 0: never (thesis)
   int smoothing_after_advance = 1;
   int smoothing_after_refine = 1;
   bool project_at_end = true;

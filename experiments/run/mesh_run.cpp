@@ -131,6 +131,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.smoothing_after_refine = config.smoothing_after_refine;
   o.project_at_end = config.project_at_end;
   o.guard.max_bisections = config.max_bisections;
+  o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
 
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);

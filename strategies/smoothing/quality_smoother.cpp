@@ -1,5 +1,6 @@
 #include "strategies/smoothing/quality_smoother.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +18,8 @@ QualitySmootherOptions QualitySmootherOptions::read(JsonOptions& in) {
   o.initial_step = in.number("initial_step", o.initial_step, 1e-3, 1.0);
   o.line_search_halvings = in.integer("line_search_halvings", o.line_search_halvings, 0, 30);
   o.smooth_boundary = in.boolean("smooth_boundary", o.smooth_boundary);
+  o.front_fairing = in.number("front_fairing", o.front_fairing, 0.0, 1.0);
+  o.fairing_fade_distance = in.number("fairing_fade_distance", o.fairing_fade_distance, 0.0, 100.0);
   return o;
 }
 
@@ -51,6 +54,8 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   const BoundaryIndex& boundary = guard.boundary();
   const SurfaceProjector before(mesh, boundary);
   const double p_exp = options_.exponent;
+  const std::vector<double>* active = mesh.vertex_attributes.find("active");
+  const std::vector<double>* distance = mesh.vertex_attributes.find("distance_to_target");
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (mesh.vertex_tet[v] == kNoTet) continue;
     const bool on_boundary = boundary.is_boundary_vertex(v);
@@ -58,6 +63,19 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     const std::vector<int> star = mesh.vertex_star(v);
     const double h_edge = mean_edge_length(mesh, star, v);
     if (!(h_edge > 0)) continue;
+    const bool on_front = on_boundary && active && (*active)[v] > 0;
+    if (on_front && options_.front_fairing > 0) {
+      const std::vector<int> ring = boundary.boundary_neighbours(v);
+      Vec3 mean = Vec3::Zero();
+      for (int u : ring) mean += mesh.positions[u];
+      mean /= static_cast<double>(ring.size());
+      const double to_target = distance ? (*distance)[v] : 0.0;
+      const double fade = options_.fairing_fade_distance > 0
+                              ? std::clamp(to_target / (options_.fairing_fade_distance * h_edge), 0.0, 1.0) : 1.0;
+      if (fade > 0)
+        guard.move(v, mesh.positions[v] + fade * options_.front_fairing * (mean - mesh.positions[v]),
+                   TargetCheck::kNoCrossing, stats);
+    }
     const Vec3 normal = on_boundary ? boundary_vertex_normal(mesh, boundary, v) : Vec3::Zero();
     for (int step = 0; step < options_.steps_per_vertex; ++step) {
       const Vec3 x = mesh.positions[v];
@@ -82,7 +100,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       bool moved = false;
       for (int k = 0; k <= options_.line_search_halvings && !moved; ++k, alpha *= 0.5) {
         Vec3 cand = x + alpha * dir;
-        if (on_boundary) cand = before.project(cand);
+        if (on_boundary && !on_front) cand = before.project(cand);
         if (star_energy(mesh, star, v, cand, p_exp) >= e0) continue;
         const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
         moved = o != MoveOutcome::kUndone;

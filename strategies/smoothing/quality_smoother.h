@@ -17,10 +17,18 @@ struct QualitySmootherOptions {
   double initial_step = 0.3;     // first trial step, as a fraction of the star's mean edge length
   int line_search_halvings = 6;
   bool smooth_boundary = true;
+  // Active front vertices (vertex attribute "active" > 0) first move toward the mean of their boundary
+  // neighbours, off the current surface, which irons out wrinkles before they grow; others stay on it.
+  // The weight fades to 0 as the vertex nears T (vertex attribute "distance_to_target" below
+  // fairing_fade_distance, in units of the star's mean edge length), so fairing cannot hold the front
+  // back from T.
+  double front_fairing = 0.5;
+  double fairing_fade_distance = 2.0;
   static QualitySmootherOptions read(JsonOptions& in);
   nlohmann::json to_json() const {
     return {{"exponent", exponent}, {"steps_per_vertex", steps_per_vertex}, {"initial_step", initial_step},
-            {"line_search_halvings", line_search_halvings}, {"smooth_boundary", smooth_boundary}};
+            {"line_search_halvings", line_search_halvings}, {"smooth_boundary", smooth_boundary},
+            {"front_fairing", front_fairing}, {"fairing_fade_distance", fairing_fade_distance}};
   }
 };
 

@@ -1,0 +1,92 @@
+// End-to-end runs of `advol mesh`: small, coarse runs whose outputs are read back and checked.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/io/tet_mesh_reader.h"
+#include "core/io/surface_reader.h"
+#include "core/quality/mesh_quality.h"
+#include "core/validate/self_intersections.h"
+#include "test_support.h"
+
+using namespace advol;
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The written mesh is valid: invariants (positive exact orientation, closed manifold boundary, ball
+// topology) and an embedded boundary.
+void check_output_mesh(const std::string& path) {
+  TetMesh m = read_tet_mesh(path);
+  const InvariantReport r = m.check_invariants();
+  INFO((r.problems.empty() ? std::string() : r.problems.front()));
+  CHECK(r.ok);
+  CHECK(mesh_quality(m).inverted == 0);
+  const TriMesh b = m.boundary_surface();
+  CHECK(find_self_intersections(b.vertices, b.faces, std::vector<char>(b.faces.size(), 1), 1).pairs == 0);
+}
+
+}  // namespace
+
+TEST_CASE("advol mesh converges on the bundled blob with the default config at a coarse edge length", "[mesh]") {
+  test::TempDir dir;
+  const std::string out = dir.file("blob.mesh");
+  const int code = test::run_advol("mesh '" + test::source_path("data/blob.obj") + "' -o '" + out + "' --config '" +
+                                   test::source_path("configs/default.json") +
+                                   "' --set target_edge_length=0.1 --set limits.timeout_seconds=300 --quiet",
+                                   dir.file("log.txt"));
+  REQUIRE(code == 0);
+  check_output_mesh(out);
+  const auto summary = read_json(dir.file("blob.summary.json"));
+  CHECK(summary["converged"].get<bool>());
+  CHECK(summary["inverted_tets"].get<int>() == 0);
+  CHECK(summary["scaled_jacobian"]["min"].get<double>() > 0);
+  // At l = 10% of the diagonal the boundary is a coarse chord mesh; it must still hug T.
+  CHECK(summary["distance_percent_of_diagonal"]["mesh_to_target_mean"].get<double>() < 1.0);
+  CHECK(summary["fill_fraction"].get<double>() > 0.8);
+  // One metrics row per iteration, and the resolved config beside the output.
+  std::ifstream metrics(dir.file("blob.metrics.jsonl"));
+  int rows = 0;
+  for (std::string line; std::getline(metrics, line);) {
+    const auto row = nlohmann::json::parse(line);
+    CHECK(row["inverted_tets"].get<int>() == 0);
+    ++rows;
+  }
+  CHECK(rows == summary["iterations"].get<int>());
+  const auto resolved = read_json(dir.file("blob.config.json"));
+  CHECK(resolved["smoother"]["name"] == "quality");
+  CHECK(resolved["target_edge_length"].get<double>() == 0.1);
+}
+
+TEST_CASE("a run stopped by its iteration cap still writes a valid mesh and exits 3", "[mesh]") {
+  test::TempDir dir;
+  const std::string out = dir.file("sphere.vtu");
+  const int code = test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out + "' --config '" +
+                                   test::source_path("configs/thesis.json") +
+                                   "' --set target_edge_length=0.1 --set limits.max_iterations=3 --quiet",
+                                   dir.file("log.txt"));
+  CHECK(code == 3);
+  check_output_mesh(out);
+  CHECK_FALSE(read_json(dir.file("sphere.summary.json"))["converged"].get<bool>());
+}
+
+TEST_CASE("bad configs and bad surfaces are refused before anything is written", "[mesh]") {
+  test::TempDir dir;
+  const std::string out = dir.file("x.mesh");
+  const std::string sphere = "'" + test::mesh_path("sphere.obj") + "'";
+  CHECK(test::run_advol("mesh " + sphere + " -o '" + out + "' --set smoother.name=nope", dir.file("a.txt")) == 2);
+  CHECK(test::run_advol("mesh " + sphere + " -o '" + out + "' --set advance.speed=1", dir.file("b.txt")) == 2);
+  CHECK(test::run_advol("mesh " + sphere + " -o '" + out + "' --set target_edge_length=-1", dir.file("c.txt")) == 2);
+  CHECK(test::run_advol("mesh '" + test::mesh_path("bad_torus_genus1.obj") + "' -o '" + out + "'", dir.file("d.txt")) == 2);
+  CHECK(test::run_advol("mesh " + sphere + " -o '" + dir.file("x.stl") + "'", dir.file("e.txt")) == 2);
+  CHECK_FALSE(std::filesystem::exists(out));
+  std::ifstream log(dir.file("d.txt"));
+  std::string line;
+  std::getline(log, line);
+  CHECK(line.find("genus 1") != std::string::npos);
+}
