@@ -13,6 +13,10 @@ int cmd_quality(const CommandArgs& args);
 int cmd_convert(const CommandArgs& args);
 int cmd_mesh(const CommandArgs& args);
 int cmd_list(const CommandArgs& args);
+int cmd_sweep(const CommandArgs& args);
+int cmd_run_cell(const CommandArgs& args);
+int cmd_table(const CommandArgs& args);
+int cmd_report(const CommandArgs& args);
 
 struct Command {
   const char* name;
