@@ -31,6 +31,8 @@ struct AdvanceOptions {
   int smoothing_after_advance = 1; // smoother passes after each advance
   int smoothing_after_refine = 1;  // smoother passes after each refinement
   bool project_at_end = true;
+  // After the projection: rounds of (smoother pass, refinement) with the boundary kept on its surface.
+  int final_quality_passes = 0;
   GuardOptions guard;
 };
 

@@ -40,6 +40,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.smoothing_after_advance = adv.integer("smoothing_after_advance", c.smoothing_after_advance, 0, 100);
   c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
   c.project_at_end = adv.boolean("project_at_end", c.project_at_end);
+  c.final_quality_passes = adv.integer("final_quality_passes", c.final_quality_passes, 0, 100);
   adv.finish();
 
   JsonOptions lim(in.object("limits"), "limits");
@@ -70,7 +71,8 @@ nlohmann::json MeshConfig::resolved() const {
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},
                    {"smoothing_after_advance", smoothing_after_advance},
-                   {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end}}},
+                   {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end},
+                   {"final_quality_passes", final_quality_passes}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
   };

@@ -25,6 +25,7 @@ struct MeshConfig {
   int smoothing_after_advance = 1;
   int smoothing_after_refine = 1;
   bool project_at_end = true;
+  int final_quality_passes = 0;
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

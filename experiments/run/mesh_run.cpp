@@ -130,6 +130,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.smoothing_after_advance = config.smoothing_after_advance;
   o.smoothing_after_refine = config.smoothing_after_refine;
   o.project_at_end = config.project_at_end;
+  o.final_quality_passes = config.final_quality_passes;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
 

@@ -1,0 +1,81 @@
+#include "core/ops/quality_flips.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/ops/flips.h"
+#include "core/ops/local_topology.h"
+#include "core/quality/tet_quality.h"
+
+namespace advol {
+namespace {
+
+// Mean ratio without its sign: candidates are scored before the flip checks orientation exactly.
+double shape(const TetMesh& m, int a, int b, int c, int d) {
+  return std::abs(tet_mean_ratio(m.positions[a], m.positions[b], m.positions[c], m.positions[d]));
+}
+
+double tet_shape(const TetMesh& m, int t) {
+  const Tet& v = m.tets[t];
+  return tet_mean_ratio(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]);
+}
+
+double min_shape(const TetMesh& m, const std::vector<int>& tets) {
+  double q = 1;
+  for (int t : tets) q = std::min(q, tet_shape(m, t));
+  return q;
+}
+
+// Tries the flips around tet t; returns true if one was applied.
+bool improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipStats& s) {
+  const Tet v = m.tets[t];
+  for (const auto& e : kTetEdge) {
+    const int a = v[e[0]], b = v[e[1]];
+    const EdgeRing r = edge_ring(m, a, b);
+    if (!r.ok || !r.closed) continue;
+    const double before = min_shape(m, r.tets);
+    if (r.tets.size() == 3) {
+      const int x = r.ring[0], y = r.ring[1], z = r.ring[2];
+      const double after = std::min(shape(m, x, y, z, a), shape(m, x, y, z, b));
+      if (after > before + o.min_gain && flip_32(m, a, b)) { ++s.flips_32; return true; }
+    } else if (r.tets.size() == 4) {
+      for (int k = 0; k < 2; ++k) {
+        const int c = r.ring[k], d = r.ring[k + 2], p = r.ring[k + 1], q = r.ring[(k + 3) % 4];
+        const double after = std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)});
+        if (after > before + o.min_gain && flip_44(m, a, b, c, d)) { ++s.flips_44; return true; }
+      }
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    const int n = m.neighbours[t][i];
+    if (n == kNoTet) continue;
+    const auto f = m.face_vertices(t, i);
+    const int p = v[i];
+    int q = -1;
+    for (int u : m.tets[n]) if (u != f[0] && u != f[1] && u != f[2]) q = u;
+    if (q < 0 || edge_exists(m, p, q)) continue;
+    const double before = std::min(tet_shape(m, t), tet_shape(m, n));
+    const double after = std::min({shape(m, f[0], f[1], p, q), shape(m, f[1], f[2], p, q), shape(m, f[2], f[0], p, q)});
+    if (after > before + o.min_gain && flip_23(m, t, i)) { ++s.flips_23; return true; }
+  }
+  return false;
+}
+
+}  // namespace
+
+QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o) {
+  QualityFlipStats s;
+  for (int pass = 0; pass < o.max_passes; ++pass) {
+    ++s.passes;
+    const long long before = s.total();
+    std::vector<int> bad;
+    for (int t = 0; t < mesh.tet_slots(); ++t)
+      if (mesh.alive(t) && tet_shape(mesh, t) < o.threshold) bad.push_back(t);
+    for (int t : bad)
+      if (mesh.alive(t) && tet_shape(mesh, t) < o.threshold) improve_around(mesh, t, o, s);
+    if (s.total() == before) break;
+  }
+  return s;
+}
+
+}  // namespace advol

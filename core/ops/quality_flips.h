@@ -1,0 +1,24 @@
+#pragma once
+// Quality-driven flips: around every tet whose mean ratio is below a threshold, try the 3-2 flip of
+// each of its edges that has three tets, the 4-4 flips (both diagonals) of edges with four, and the
+// 2-3 flip of each interior face; apply the first whose new tets have a better minimum mean ratio than
+// the tets they replace. Boundary faces are never touched, so M's boundary keeps its shape.
+// Deterministic: tets in slot order, edges and faces in local order.
+#include "core/mesh/tet_mesh.h"
+
+namespace advol {
+
+struct QualityFlipOptions {
+  double threshold = 0.3;   // tets with mean ratio below this are worked on
+  int max_passes = 3;       // a pass that flips nothing ends the loop early
+  double min_gain = 1e-3;   // required improvement of the minimum mean ratio
+};
+
+struct QualityFlipStats {
+  long long passes = 0, flips_32 = 0, flips_23 = 0, flips_44 = 0;
+  long long total() const { return flips_32 + flips_23 + flips_44; }
+};
+
+QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& options = {});
+
+}  // namespace advol

@@ -1,0 +1,77 @@
+// Quality-driven flips: they apply only when the minimum mean ratio improves, keep the mesh valid and
+// the volume and boundary unchanged.
+#include <catch2/catch.hpp>
+
+#include "core/ops/quality_flips.h"
+#include "core/quality/mesh_quality.h"
+#include "mesh_builders.h"
+
+using namespace advol;
+
+namespace {
+
+// Three tets around the edge a-b (a above, b below an equilateral triangle x, y, z), height h.
+TetMesh three_around_edge(double h) {
+  TetMesh m;
+  const double s = std::sqrt(3.0) / 2;
+  for (const Vec3& p : {Vec3(0, 0, h), Vec3(0, 0, -h), Vec3(1, 0, 0), Vec3(-0.5, s, 0), Vec3(-0.5, -s, 0)}) m.add_vertex(p);
+  test::add_positive_tet(m, {0, 1, 2, 3});
+  test::add_positive_tet(m, {0, 1, 3, 4});
+  test::add_positive_tet(m, {0, 1, 4, 2});
+  m.rebuild_adjacency();
+  return m;
+}
+
+double min_mean_ratio(const TetMesh& m) {
+  double q = 1;
+  for (int t = 0; t < m.tet_slots(); ++t)
+    if (m.alive(t)) {
+      const Tet& v = m.tets[t];
+      q = std::min(q, tet_mean_ratio(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]));
+    }
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("quality flips replace three needles around a long edge by two good tets", "[ops][flips]") {
+  TetMesh m = three_around_edge(1.0);
+  const double before = min_mean_ratio(m), volume = m.total_volume();
+  const TriMesh boundary_before = m.boundary_surface();
+  QualityFlipOptions o;
+  o.threshold = 1.0;
+  const QualityFlipStats s = improve_by_flips(m, o);
+  // The three tets share only interior faces around ab; the 3-2 flip is the only one possible.
+  CHECK(s.flips_32 == 1);
+  CHECK(m.num_live_tets() == 2);
+  CHECK(min_mean_ratio(m) > before);
+  CHECK(m.check_invariants().ok);
+  CHECK(m.total_volume() == Approx(volume));
+  CHECK(m.boundary_faces().size() == boundary_before.faces.size());
+}
+
+TEST_CASE("quality flips leave a mesh alone when no flip would improve it", "[ops][flips]") {
+  // With a, b close to the triangle the two tets of the 3-2 result would be flatter than the three.
+  TetMesh m = three_around_edge(0.05);
+  QualityFlipOptions o;
+  o.threshold = 1.0;
+  const double before = min_mean_ratio(m);
+  const QualityFlipStats s = improve_by_flips(m, o);
+  CHECK(s.total() == 0);
+  CHECK(min_mean_ratio(m) == before);
+  CHECK(m.num_live_tets() == 3);
+}
+
+TEST_CASE("quality flips on a refined ball never lower the minimum and keep it valid", "[ops][flips]") {
+  TetMesh m = test::tet_ball(2);
+  // Jitter interior vertices deterministically to make bad tets.
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (!m.is_boundary_vertex(v)) m.positions[v] += 0.02 * Vec3(std::sin(3.1 * v), std::cos(1.7 * v), std::sin(0.9 * v + 1));
+  REQUIRE(m.check_invariants().ok);
+  const double before = min_mean_ratio(m), volume = m.total_volume();
+  const QualityFlipStats s = improve_by_flips(m, QualityFlipOptions{0.5, 5, 1e-3});
+  CHECK(m.check_invariants().ok);
+  CHECK(min_mean_ratio(m) >= before);
+  CHECK(m.total_volume() == Approx(volume));
+  INFO("flips " << s.total());
+}
