@@ -305,7 +305,8 @@ TEST_CASE("a sweep killed mid-run resumes: only the missing cells run, finished 
 TEST_CASE("a cell over its time limit is stopped and recorded as timeout; a bad model fails alone", "[sweep]") {
   test::TempDir dir;
   nlohmann::json spec = quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("bad_open_sphere.obj")}, 1000);
-  spec["vary"]["distance_field.voxel_size"] = {0.002};  // a fine field: setup alone takes seconds
+  // The thesis's own refinement at l = 2%: minutes of work, far more than the 1 s allowed.
+  spec["vary"]["refinement.name"] = {"thesis_red"};
   spec["timeout_seconds"] = 1;
   const std::string file = write_sweep(dir, spec);
   const std::string results = dir.file("results");

@@ -179,10 +179,10 @@ TEST_CASE("compare table: one row per strategy combination", "[sweep][tables]") 
   REQUIRE(t.rows.size() == 2);
   // laplacian: sphere converged (min SJ 0.02, 12.5 s) and duck stopped (0.04, 30 s).
   CHECK(t.rows[0] == std::vector<std::string>{"smoother.name=laplacian", "2", "2", "1", "50", "0.02", "0.03", "0.430",
-                                              "0.20", "0.5", "0.4", "21.25"});
+                                              "0.2", "0.5", "0.4", "21.25"});
   // quality: sphere converged; duck failed and bone never ran count as cells without a result.
   CHECK(t.rows[1] == std::vector<std::string>{"smoother.name=quality", "3", "1", "1", "33", "0.1", "0.1", "0.600",
-                                              "1.00", "0.2", "0.2", "20.00"});
+                                              "1", "0.2", "0.2", "20.00"});
 }
 
 TEST_CASE("table input errors and CSV quoting", "[sweep][tables]") {

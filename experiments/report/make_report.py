@@ -37,6 +37,7 @@ except ImportError as e:  # the one dependency the C++ side cannot check
     fail(1, "%s (install Debian's python3-matplotlib and python3-numpy)" % e)
 
 PHASES = ["advance", "refine", "smooth", "checks"]
+MIN_SJ_FLOOR = 1e-12           # min SJ plotted on a log axis; 0 and below are drawn at the floor
 SJ_RANGE = (0.0, 1.0)          # kScaledJacobianRange
 DIHEDRAL_RANGE = (0.0, 90.0)   # kMinDihedralRange
 # Local vertex triples of the face opposite vertex k, and the six edges.
@@ -78,6 +79,12 @@ def label_of(overrides):
     return ", ".join("%s=%s" % (k, v if isinstance(v, str) else json.dumps(v)) for k, v in sorted(overrides.items()))
 
 
+def varying_keys(cells):
+    """The override keys whose value is not the same in every cell: the ones worth naming in labels."""
+    keys = sorted({k for c in cells for k in c["overrides"]})
+    return [k for k in keys if len({json.dumps(c["overrides"].get(k), sort_keys=True) for c in cells}) > 1]
+
+
 def read_cells(results):
     sweep = read_json(os.path.join(results, "sweep.json"))
     if not isinstance(sweep, dict) or not isinstance(sweep.get("cells"), list):
@@ -95,13 +102,17 @@ def read_cells(results):
             "model": os.path.splitext(os.path.basename(model))[0],
             "folder": folder,
             "overrides": c.get("overrides", {}),
-            "label": label_of(c.get("overrides", {})),
             "status": status,
             "run": run,
             "summary": summary,
             "metrics": read_metrics(os.path.join(folder, "metrics.jsonl")),
             "mesh": os.path.join(folder, "mesh.mesh"),
         })
+    # Labels name only what tells cells apart; with a single combination, all of its overrides.
+    varying = varying_keys(cells)
+    for c in cells:
+        shown = {k: v for k, v in c["overrides"].items() if k in varying} if varying else c["overrides"]
+        c["label"] = label_of(shown)
     return cells
 
 
@@ -200,11 +211,14 @@ def curves_figure(cell, out_dir):
     ax[0, 1].set_title("volume filled (% of T)")
     _, min_sj = series(m, "min_sj")
     _, mean_sj = series(m, "mean_sj")
-    ax[1, 0].plot(x, mean_sj, label="mean")
-    ax[1, 0].plot(x, min_sj, label="min")
+    ax[1, 0].plot(x, mean_sj, color="tab:blue", label="mean (left)")
     ax[1, 0].set_ylim(0, 1)
-    ax[1, 0].set_title("scaled Jacobian")
-    ax[1, 0].legend()
+    ax[1, 0].set_title("scaled Jacobian: mean, and min on a log scale")
+    low = ax[1, 0].twinx()
+    low.semilogy(x, np.maximum(min_sj, MIN_SJ_FLOOR), color="tab:red", label="min (right, log)")
+    low.set_ylim(MIN_SJ_FLOOR, 1)
+    lines = ax[1, 0].get_lines() + low.get_lines()
+    ax[1, 0].legend(lines, [l.get_label() for l in lines], loc="lower left", fontsize=8)
     times = [series(m, "time_s", p)[1] for p in PHASES]
     ax[1, 1].stackplot(x, *times, labels=PHASES)
     ax[1, 1].set_title("time per iteration by phase (s)")
@@ -227,14 +241,17 @@ def overlay_figure(model, cells, out_dir):
         ax[0, 0].plot(x, 100 * fill, label=c["label"])
         ax[0, 1].plot(*series(c["metrics"], "active_vertices"), label=c["label"])
         ax[1, 0].plot(*series(c["metrics"], "mean_sj"), label=c["label"])
-        ax[1, 1].plot(*series(c["metrics"], "min_sj"), label=c["label"])
-    for a, title in zip(ax.flat, ["volume filled (%)", "active vertices", "mean scaled Jacobian", "min scaled Jacobian"]):
+        x, min_sj = series(c["metrics"], "min_sj")
+        ax[1, 1].semilogy(x, np.maximum(min_sj, MIN_SJ_FLOOR), label=c["label"])
+    ax[1, 1].set_ylim(MIN_SJ_FLOOR, 1)
+    for a, title in zip(ax.flat, ["volume filled (%)", "active vertices", "mean scaled Jacobian", "min scaled Jacobian (log)"]):
         a.set_title(title)
         a.set_xlabel("iteration")
         a.grid(alpha=0.3)
-    ax[0, 0].legend(fontsize=7)
+    handles, labels = ax[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(3, len(labels)), fontsize=8)
     fig.suptitle("%s: strategies compared" % model)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.04 + 0.03 * ((len(labels) - 1) // 3), 1, 1))
     return save(fig, out_dir, "overlay-%s.png" % model)
 
 
@@ -278,32 +295,34 @@ def cut_figure(cell, vertices, tets, sj, out_dir, max_cut_faces):
     _, inverse, counts = np.unique(key, axis=0, return_inverse=True, return_counts=True)
     exposed = counts[inverse.reshape(-1)] == 1
     faces, owner = faces[exposed], owner[exposed]
-    # Only faces seen from the cut side matter; drop the far half of the outer boundary if too many.
-    if len(faces) > max_cut_faces:
-        face_centres = vertices[faces].mean(axis=1)
-        order = np.argsort(-face_centres[:, axis])
+    # Look at the cut face from the side it faces (+axis), from above and aside.
+    elev, azim = {0: (25, 40), 1: (25, 130), 2: (65, -50)}[axis]
+    e, a = np.radians(elev), np.radians(azim)
+    towards_viewer = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    # Back-face culling: mplot3d sorts polygons only roughly, so faces turned away would show through.
+    q = vertices[faces]
+    normal = np.cross(q[:, 1] - q[:, 0], q[:, 2] - q[:, 0])
+    inward = np.einsum("ij,ij->i", normal, centroids[owner] - q[:, 0]) > 0
+    normal[inward] *= -1
+    front = normal @ towards_viewer > 0
+    faces, owner = faces[front], owner[front]
+    if len(faces) > max_cut_faces:  # keep the faces nearest the cut
+        order = np.argsort(-vertices[faces].mean(axis=1)[:, axis])
         faces, owner = faces[order[:max_cut_faces]], owner[order[:max_cut_faces]]
     cmap = plt.get_cmap("RdYlGn")
     colours = cmap(np.clip(sj[owner], 0, 1))
-    fig = plt.figure(figsize=(7.5, 6.5))
-    ax = fig.add_subplot(111, projection="3d")
+    fig = plt.figure(figsize=(8, 7))
+    ax = fig.add_axes((-0.08, -0.06, 0.92, 1.0), projection="3d")  # mplot3d leaves wide margins otherwise
     ax.add_collection3d(Poly3DCollection(vertices[faces], facecolors=colours, edgecolors=(0, 0, 0, 0.15), linewidths=0.2))
-    span = (hi - lo).max() / 2
+    span = (hi - lo).max() / 2 * 0.8  # a little zoom: the axes box has empty corners
     for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
         setter(c - span, c + span)
-    # Look at the cut face from the side it faces (+axis), a little from above and aside.
-    if axis == 0:
-        ax.view_init(elev=20, azim=25)
-    elif axis == 1:
-        ax.view_init(elev=20, azim=115)
-    else:
-        ax.view_init(elev=70, azim=-60)
+    ax.view_init(elev=elev, azim=azim)
     ax.set_axis_off()
     mappable = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(0, 1))
-    fig.colorbar(mappable, ax=ax, shrink=0.6, label="scaled Jacobian of the tet")
-    ax.set_title("%s [%s]: cut-away at %s = %.3g (%d of %d tets kept)"
-                 % (cell["model"], cell["label"], "xyz"[axis], centre[axis], len(kept), len(tets)), fontsize=9)
-    fig.tight_layout()
+    fig.colorbar(mappable, cax=fig.add_axes((0.86, 0.2, 0.03, 0.6)), label="scaled Jacobian of the tet")
+    ax.set_title("%s [%s]\ncut-away: the %d of %d tets with centroid %s <= %.3g, faces by SJ"
+                 % (cell["model"], cell["label"], len(kept), len(tets), "xyz"[axis], centre[axis]), fontsize=9, y=0.97)
     return save(fig, out_dir, "cut-%s.png" % cell["name"])
 
 

@@ -62,7 +62,7 @@ void start_sigterm_watcher(SharedRecord* shared) {
       } catch (...) {
       }
     }
-    std::cerr << "advol run-cell: terminated by SIGTERM after " << elapsed << " s\n" << std::flush;
+    std::cerr << "advol run-cell: terminated by SIGTERM after " << static_cast<long>(elapsed) << " s\n" << std::flush;
     ::_exit(128 + SIGTERM);
   }).detach();
 }

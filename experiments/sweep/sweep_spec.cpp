@@ -186,6 +186,7 @@ Sweep expand_sweep(const nlohmann::json& spec, const std::string& folder, const 
 }
 
 Sweep load_sweep(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw file_error(path, "cannot open the sweep file");
   const nlohmann::json spec = load_json_file(path);
   const std::string abs = fs::absolute(path).lexically_normal().string();
   Sweep sweep = expand_sweep(spec, fs::path(abs).parent_path().string(), path);

@@ -41,7 +41,7 @@ TextTable compare_table(const SweepResults& results) {
     if (it == keys.end()) {
       keys.push_back(key);
       Group g;
-      g.label = overrides_label(cell.overrides);
+      g.label = cell.label;
       groups.push_back(g);
       it = keys.end() - 1;
     }
@@ -63,11 +63,13 @@ TextTable compare_table(const SweepResults& results) {
               {"One row per combination of overridden values. success % = converged / cells. Quality and distance "
                "columns are over the cells with a result (converged or stopped by a limit); distances in % of the "
                "bounding-box diagonal of T."}};
+  if (!results.varying_keys.empty() && !results.common_overrides.empty())
+    t.notes.push_back("Same in every cell: " + overrides_label(results.common_overrides) + ".");
   for (const auto& g : groups)
     t.rows.push_back({g.label, std::to_string(g.cells), std::to_string(g.min_sj.size()), std::to_string(g.converged),
                       format_fixed(100.0 * g.converged / std::max(1, g.cells), 0), format_general(min_of(g.min_sj), 2),
                       format_general(median(g.min_sj), 2), format_fixed(mean(g.mean_sj), 3),
-                      format_fixed(min_of(g.min_dihedral), 2), format_general(max_of(g.hausdorff), 3),
+                      format_general(min_of(g.min_dihedral), 3), format_general(max_of(g.hausdorff), 3),
                       format_general(mean(g.hausdorff), 3), format_fixed(median(g.seconds), 2)});
   return t;
 }

@@ -2,10 +2,12 @@
 
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include "core/io/input_error.h"
 #include "experiments/sweep/run_record.h"
 #include "experiments/sweep/sweep_spec.h"
+#include "experiments/tables/text_table.h"
 
 namespace advol {
 namespace fs = std::filesystem;
@@ -31,6 +33,23 @@ SweepResults read_results(const std::string& dir) {
     // A summary left from an attempt that did not finish is not a result.
     if (!is_final_status(cell.status)) cell.summary = nullptr;
     out.cells.push_back(std::move(cell));
+  }
+  // Labels name only what tells cells apart; with a single combination, all of its overrides.
+  std::set<std::string> keys;
+  for (const auto& c : out.cells)
+    for (auto it = c.overrides.begin(); it != c.overrides.end(); ++it) keys.insert(it.key());
+  for (const auto& key : keys) {
+    const nlohmann::json first = out.cells.front().overrides.value(key, nlohmann::json());
+    bool same = true;
+    for (const auto& c : out.cells) same = same && c.overrides.value(key, nlohmann::json()) == first;
+    if (same) out.common_overrides[key] = first;
+    else out.varying_keys.push_back(key);
+  }
+  for (auto& c : out.cells) {
+    nlohmann::json shown = nlohmann::json::object();
+    for (const auto& key : out.varying_keys)
+      if (c.overrides.contains(key)) shown[key] = c.overrides[key];
+    c.label = overrides_label(out.varying_keys.empty() ? c.overrides : shown);
   }
   return out;
 }
@@ -58,6 +77,8 @@ std::string status_text(const CellResult& cell) {
     return text;
   }
   if (cell.status == "running") return "interrupted";
+  if (cell.status == "timeout" && cell.run.contains("timeout_seconds") && cell.run["timeout_seconds"].is_number())
+    return "timeout (" + format_fixed(cell.run["timeout_seconds"].get<double>(), 0) + " s)";
   return cell.status;
 }
 

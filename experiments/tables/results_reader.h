@@ -14,6 +14,7 @@ struct CellResult {
   std::string model_name;   // file stem, e.g. "sphere"
   std::string dir;          // absolute cell folder
   nlohmann::json overrides; // {} without "vary"
+  std::string label;        // the overrides that differ between cells, e.g. "smoother.name=quality"
   nlohmann::json run;       // run.json, null if the cell never started
   nlohmann::json summary;   // summary.json, null if the cell has no result
   // "converged", "not_converged", "failed", "timeout", "running" (or interrupted), "not run".
@@ -24,6 +25,9 @@ struct CellResult {
 struct SweepResults {
   std::string dir;
   std::vector<CellResult> cells;  // in sweep order
+  // Override keys whose value differs between cells, and the ones that every cell shares.
+  std::vector<std::string> varying_keys;
+  nlohmann::json common_overrides = nlohmann::json::object();
 };
 
 // InputError if `dir` has no sweep.json.

@@ -35,7 +35,7 @@ std::vector<TextTable> thesis_tables(const SweepResults& results, const Publishe
                  "max dist. % (thesis)", "Hausdorff %"}, {}, {}};
   for (const auto& cell : results.cells) {
     std::string label = cell.model_name;
-    if (cells_per_model[cell.model_name] > 1) label += " [" + overrides_label(cell.overrides) + "]";
+    if (cells_per_model[cell.model_name] > 1) label += " [" + cell.label + "]";
     const PublishedRow* pub = published_tables.find(cell.model_name);
     const PublishedRow none;
     const PublishedRow& p = pub ? *pub : none;
