@@ -5,7 +5,8 @@
 
 Reads RESULTS/sweep.json and, for every cell folder it lists, run.json, metrics.jsonl, summary.json and
 mesh.mesh; never runs anything. Draws:
-  * per run: active vertices, volume filled, min/mean scaled Jacobian, and the time per phase (stacked),
+  * per run: active vertices, volume filled, min/mean scaled Jacobian, and the time per phase (advance,
+    refine, smooth stacked; the move-guard checks, which run inside advance and smooth, as a line),
     against the iteration;
   * per model with several runs: the same curves overlaid, one line per strategy combination;
   * per final mesh: histograms of the scaled Jacobian and of the minimum dihedral angle of every tet
@@ -219,10 +220,15 @@ def curves_figure(cell, out_dir):
     low.set_ylim(MIN_SJ_FLOOR, 1)
     lines = ax[1, 0].get_lines() + low.get_lines()
     ax[1, 0].legend(lines, [l.get_label() for l in lines], loc="lower left", fontsize=8)
-    times = [series(m, "time_s", p)[1] for p in PHASES]
-    ax[1, 1].stackplot(x, *times, labels=PHASES)
+    # advance, refine and smooth follow each other; the move-guard checks run inside advance and
+    # smooth, so they are drawn as a line over the stack rather than stacked on it.
+    stacked = [p for p in PHASES if p != "checks"]
+    ax[1, 1].stackplot(x, *[series(m, "time_s", p)[1] for p in stacked], labels=stacked)
+    ax[1, 1].plot(x, series(m, "time_s", "checks")[1], "k--", lw=1, label="guard checks (inside advance+smooth)")
+    _, elapsed = series(m, "elapsed_s")
+    ax[1, 1].plot(x, np.diff(elapsed, prepend=0.0), color="grey", lw=0.8, label="iteration wall time")
     ax[1, 1].set_title("time per iteration by phase (s)")
-    ax[1, 1].legend(loc="upper left", fontsize=8)
+    ax[1, 1].legend(loc="upper left", fontsize=7)
     for a in ax.flat:
         a.set_xlabel("iteration")
         a.grid(alpha=0.3)
