@@ -10,6 +10,7 @@ packages=(
   libbenchmark-dev catch2
   libcgal-dev libgmp-dev libmpfr-dev      # exact geometric predicates
   parallel                                # sweep scale-out test
+  python3-matplotlib python3-numpy        # advol report (plots through /usr/bin/python3)
 )
 missing=()
 for p in "${packages[@]}"; do
