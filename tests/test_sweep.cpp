@@ -328,7 +328,7 @@ TEST_CASE("a cell over its time limit is stopped and recorded as timeout; a bad 
   CHECK(slurp(dir.file("log.txt")).find("1 failed, 1 timed out") != std::string::npos);
 }
 
-TEST_CASE("--emit-jobs: a Slurm array line and GNU parallel run the cells; the sweep then has nothing left", "[sweep]") {
+TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells; the sweep then has nothing left", "[sweep]") {
   REQUIRE(std::system("command -v parallel > /dev/null 2>&1") == 0);  // scripts/install_deps.sh installs it
   test::TempDir dir;
   const std::string file = write_sweep(dir, quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("duck.obj")}));
