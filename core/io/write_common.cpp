@@ -76,4 +76,12 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
+void write_point(std::ostream& out, const Vec3& p) {
+  write_double(out, p.x());
+  out << ' ';
+  write_double(out, p.y());
+  out << ' ';
+  write_double(out, p.z());
+}
+
 }  // namespace advol

@@ -28,6 +28,8 @@ std::vector<double> tet_values(const TetWriteView& view, const std::vector<doubl
 
 // Shortest decimal text that reads back to exactly the same double (std::to_chars).
 void write_double(std::ostream& out, double x);
+// "x y z" with write_double, no line end.
+void write_point(std::ostream& out, const Vec3& p);
 std::string format_double(double x);
 
 // Lower-case extension of a path including the dot ("" if none).

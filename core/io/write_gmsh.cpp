@@ -40,11 +40,7 @@ void write_gmsh_msh(const TetMesh& mesh, const std::string& path) {
       out << "3 1 0 " << nn << '\n';
       for (size_t i = 0; i < nn; ++i) out << i + 1 << '\n';
       for (const Vec3& p : view.positions) {
-        write_double(out, p.x());
-        out << ' ';
-        write_double(out, p.y());
-        out << ' ';
-        write_double(out, p.z());
+        write_point(out, p);
         out << '\n';
       }
     }

@@ -10,11 +10,7 @@ void write_medit_mesh(const TetMesh& mesh, const std::string& path) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << "MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n" << view.positions.size() << "\n";
     for (const Vec3& p : view.positions) {
-      write_double(out, p.x());
-      out << ' ';
-      write_double(out, p.y());
-      out << ' ';
-      write_double(out, p.z());
+      write_point(out, p);
       out << " 0\n";
     }
     out << "\nTetrahedra\n" << view.tets.size() << "\n";

@@ -11,11 +11,7 @@ void write_surface_obj(const TriMesh& surface, const std::string& path) {
         << " triangles\n";
     for (const Vec3& p : surface.vertices) {
       out << "v ";
-      write_double(out, p.x());
-      out << ' ';
-      write_double(out, p.y());
-      out << ' ';
-      write_double(out, p.z());
+      write_point(out, p);
       out << '\n';
     }
     for (const Tri& f : surface.faces) out << "f " << f[0] + 1 << ' ' << f[1] + 1 << ' ' << f[2] + 1 << '\n';

@@ -76,11 +76,7 @@ void write_vtu(const TetMesh& mesh, const std::string& path) {
         << "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (const Vec3& p : view.positions) {
       out << "          ";
-      write_double(out, p.x());
-      out << ' ';
-      write_double(out, p.y());
-      out << ' ';
-      write_double(out, p.z());
+      write_point(out, p);
       out << '\n';
     }
     out << "        </DataArray>\n      </Points>\n      <Cells>\n"

@@ -1,5 +1,7 @@
 #include "experiments/sweep/run_record.h"
 
+#include "experiments/config/mesh_config.h"
+
 #include <signal.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
@@ -23,15 +25,8 @@ std::string cell_file(const std::string& cell_dir, const char* name) { return (f
 bool is_final_status(const std::string& status) { return status == "converged" || status == "not_converged"; }
 
 nlohmann::json read_json_if_exists(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return nullptr;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  try {
-    return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw file_error(path, std::string("invalid JSON: ") + e.what());
-  }
+  if (!std::ifstream(path, std::ios::binary)) return nullptr;
+  return load_json_file(path);
 }
 
 nlohmann::json read_run_record(const std::string& cell_dir) {
