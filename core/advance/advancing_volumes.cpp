@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 namespace advol {
 namespace {
@@ -133,6 +135,11 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     rep.elapsed_seconds = since(t_start);
     result.iterations = it;
 
+#ifndef NDEBUG
+    // Debug builds check the whole mesh after every iteration; release builds check the final mesh.
+    if (const InvariantReport inv = mesh.check_invariants(); !inv.ok)
+      throw std::logic_error("iteration " + std::to_string(it) + " broke the mesh: " + inv.problems.front());
+#endif
     if (observer && !observer->on_iteration(rep, mesh)) { result.stop_reason = "stopped by observer"; break; }
     if (o.timeout_seconds > 0 && rep.elapsed_seconds > o.timeout_seconds) { result.stop_reason = "timeout"; break; }
     if (o.max_tets > 0 && mesh.num_live_tets() > o.max_tets) { result.stop_reason = "tet cap"; break; }
