@@ -1,21 +1,9 @@
 // Same input, config and version give the same mesh, bit for bit, with 1 or 2 threads.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include "test_support.h"
 
-namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
+using advol::test::slurp;
 
 TEST_CASE("advol mesh is deterministic across runs and thread counts", "[mesh][determinism]") {
   advol::test::TempDir dir;

@@ -2,6 +2,8 @@
 // Helpers shared by the tests: where the shared models are, temporary folders, running the tool.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace advol::test {
@@ -12,6 +14,14 @@ inline std::string shared_data() {
 }
 inline std::string mesh_path(const std::string& name) { return shared_data() + "/meshes/" + name; }
 inline std::string source_path(const std::string& rel) { return std::string(ADVOL_SOURCE_DIR) + "/" + rel; }
+
+// The whole file as bytes ("" if it cannot be opened).
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 // A fresh empty folder under the system temp dir, removed when the object dies.
 class TempDir {

@@ -18,6 +18,8 @@
 #include "core/validate/surface_check.h"
 #include "test_support.h"
 
+using advol::test::slurp;
+
 using namespace advol;
 using advol::test::mesh_path;
 
@@ -122,12 +124,6 @@ bool has_reason_starting(const SurfaceReport& r, const std::string& prefix) {
   return std::any_of(r.reasons.begin(), r.reasons.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 

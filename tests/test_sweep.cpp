@@ -21,17 +21,13 @@
 #include "strategies/registry.h"
 #include "test_support.h"
 
+using advol::test::slurp;
+
 using namespace advol;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -147,7 +147,8 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   if (o.project_at_end) result.projection_moves = project_boundary(mesh, guard, in.queries.closest, o.inactive_threshold);
   // Final quality pass: no vertex is active any more, so the smoother keeps the boundary on the
   // projected surface and refinement only splits and flips.
-  std::fill(mesh.vertex_attributes.get_or_add("active").begin(), mesh.vertex_attributes.get_or_add("active").end(), 0.0);
+  std::vector<double>& active = mesh.vertex_attributes.get_or_add("active");
+  std::fill(active.begin(), active.end(), 0.0);
   for (int k = 0; k < o.final_quality_passes; ++k) {
     in.smoother.smooth(mesh, guard);
     in.refinement.refine(mesh, o.target_edge_length);
