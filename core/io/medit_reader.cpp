@@ -42,7 +42,10 @@ void check_entries_left(TextCursor& in, long long done, long long total, const c
 }  // namespace
 
 MeditTets read_medit_tet_mesh(const std::string& path) {
-  const std::string data = read_whole_file(path);
+  return read_medit_tet_mesh_from_bytes(path, read_whole_file(path));
+}
+
+MeditTets read_medit_tet_mesh_from_bytes(const std::string& path, const std::string& data) {
   TextCursor in(path, data);
   MeditTets mesh;
   bool have_vertices = false;
@@ -156,7 +159,11 @@ TriMesh tet_boundary(const std::vector<Vec3>& vertices, const std::vector<std::a
 }
 
 TriMesh read_medit_surface(const std::string& path) {
-  MeditTets mesh = read_medit_tet_mesh(path);
+  return read_medit_surface_from_bytes(path, read_whole_file(path));
+}
+
+TriMesh read_medit_surface_from_bytes(const std::string& path, const std::string& bytes) {
+  MeditTets mesh = read_medit_tet_mesh_from_bytes(path, bytes);
   TriMesh surface;
   if (!mesh.tets.empty()) {
     surface = tet_boundary(mesh.vertices, mesh.tets);

@@ -20,6 +20,8 @@ struct MeditTets {
 // Ridges, Normals, ...). Needs a Vertices section; tets and triangles may be empty (the caller decides
 // whether that is an error). Indices are checked against the vertex count; coordinates must be finite.
 MeditTets read_medit_tet_mesh(const std::string& path);
+// The same over bytes in memory; `name` stands for the file in messages.
+MeditTets read_medit_tet_mesh_from_bytes(const std::string& name, const std::string& bytes);
 
 // The faces that belong to exactly one tet, each oriented outward (turned by the sign of its tet's
 // exact volume; flat tets keep the written order), in order of first appearance. Vertices that no
@@ -28,5 +30,6 @@ TriMesh tet_boundary(const std::vector<Vec3>& vertices, const std::vector<std::a
 
 // The surface of a .mesh: the boundary of its tets if it has any, otherwise its Triangles.
 TriMesh read_medit_surface(const std::string& path);
+TriMesh read_medit_surface_from_bytes(const std::string& name, const std::string& bytes);
 
 }  // namespace advol

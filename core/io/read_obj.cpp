@@ -35,8 +35,9 @@ int corner_index(const TextCursor& in, std::string_view tok, long long vertices_
 
 }  // namespace
 
-TriMesh read_obj(const std::string& path) {
-  const std::string data = read_whole_file(path);
+TriMesh read_obj(const std::string& path) { return read_obj_from_bytes(path, read_whole_file(path)); }
+
+TriMesh read_obj_from_bytes(const std::string& path, const std::string& data) {
   TextCursor in(path, data);
   TriMesh mesh;
   std::vector<int> triangle_line;  // source line of every triangle, for index errors found at the end

@@ -7,8 +7,9 @@
 
 namespace advol {
 
-TriMesh read_off(const std::string& path) {
-  const std::string data = read_whole_file(path);
+TriMesh read_off(const std::string& path) { return read_off_from_bytes(path, read_whole_file(path)); }
+
+TriMesh read_off_from_bytes(const std::string& path, const std::string& data) {
   TextCursor in(path, data);
   const std::string_view header = in.token("the OFF header");
   const bool is_off = header.size() >= 3 && header.substr(header.size() - 3) == "OFF" &&

@@ -273,8 +273,9 @@ TriMesh read_body(const std::string& path, const PlyHeader& header, Body& body) 
 
 }  // namespace
 
-TriMesh read_ply(const std::string& path) {
-  const std::string data = read_whole_file(path);
+TriMesh read_ply(const std::string& path) { return read_ply_from_bytes(path, read_whole_file(path)); }
+
+TriMesh read_ply_from_bytes(const std::string& path, const std::string& data) {
   const PlyHeader header = parse_header(path, data);
   const std::string_view body_bytes = std::string_view(data).substr(header.body_offset);
   TriMesh mesh;

@@ -67,8 +67,9 @@ bool starts_with_solid(const std::string& data) {
 
 }  // namespace
 
-TriMesh read_stl(const std::string& path) {
-  const std::string data = read_whole_file(path);
+TriMesh read_stl(const std::string& path) { return read_stl_from_bytes(path, read_whole_file(path)); }
+
+TriMesh read_stl_from_bytes(const std::string& path, const std::string& data) {
   std::vector<Vec3> corners;
   const bool has_count = data.size() >= 84;
   const std::uint32_t count = has_count ? load_u32_le(reinterpret_cast<const unsigned char*>(data.data()) + 80) : 0;

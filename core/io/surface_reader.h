@@ -10,6 +10,8 @@
 namespace advol {
 
 TriMesh read_surface(const std::string& path);
+// The same over bytes in memory; `name` picks the format by its extension and names the file in messages.
+TriMesh read_surface_from_bytes(const std::string& name, const std::string& bytes);
 
 // The extensions read_surface() knows, for usage messages: ".obj, .off, .stl, .ply, .mesh".
 const char* surface_extensions();

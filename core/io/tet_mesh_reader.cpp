@@ -4,6 +4,7 @@
 
 #include "core/io/input_error.h"
 #include "core/io/medit_reader.h"
+#include "core/io/read_common.h"
 #include "core/io/tet_mesh_reader_detail.h"
 #include "core/io/tet_writers.h"
 #include "core/io/write_common.h"
@@ -39,16 +40,29 @@ TetMesh tet_mesh_from_arrays(const std::string& path, const std::vector<Vec3>& v
   return mesh;
 }
 
+namespace {
+
+[[noreturn]] void unknown_format(const std::string& path, const std::string& ext) {
+  throw file_error(path, "unknown tet mesh format '" + ext + "' (use .mesh, .vtu or .msh)");
+}
+
+}  // namespace
+
 TetMesh read_tet_mesh(const std::string& path) {
+  if (!is_tet_mesh_input_extension(path)) unknown_format(path, lowercase_extension(path));
+  return read_tet_mesh_from_bytes(path, read_whole_file(path));
+}
+
+TetMesh read_tet_mesh_from_bytes(const std::string& path, const std::string& bytes) {
   const std::string ext = lowercase_extension(path);
   if (ext == ".mesh") {
-    const MeditTets m = read_medit_tet_mesh(path);
+    const MeditTets m = read_medit_tet_mesh_from_bytes(path, bytes);
     return tet_mesh_from_arrays(path, m.vertices, m.tets);
   }
   detail::RawTetMesh raw;
-  if (ext == ".vtu") raw = detail::read_vtu_raw(path);
-  else if (ext == ".msh") raw = detail::read_gmsh_raw(path);
-  else throw file_error(path, "unknown tet mesh format '" + ext + "' (use .mesh, .vtu or .msh)");
+  if (ext == ".vtu") raw = detail::read_vtu_raw(path, bytes);
+  else if (ext == ".msh") raw = detail::read_gmsh_raw(path, bytes);
+  else unknown_format(path, ext);
   TetMesh mesh = tet_mesh_from_arrays(path, raw.vertices, raw.tets);
   // Fields the writer derives from the geometry are not attributes: they would go stale.
   const auto& derived = vtu_quality_field_names();

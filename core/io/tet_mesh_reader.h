@@ -13,6 +13,8 @@
 namespace advol {
 
 TetMesh read_tet_mesh(const std::string& path);
+// The same over bytes in memory; `name` picks the format by its extension and names the file in messages.
+TetMesh read_tet_mesh_from_bytes(const std::string& name, const std::string& bytes);
 
 // A TetMesh from raw arrays (0-based ids) with adjacency built. InputError (naming `path`) if the
 // mesh has no tets, or a tet has an id out of range or the same vertex twice.

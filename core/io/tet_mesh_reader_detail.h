@@ -16,7 +16,8 @@ struct RawTetMesh {
   std::vector<std::pair<std::string, std::vector<double>>> vertex_fields, tet_fields;
 };
 
-RawTetMesh read_vtu_raw(const std::string& path);
-RawTetMesh read_gmsh_raw(const std::string& path);
+// `path` names the file in messages; `text` is its whole content.
+RawTetMesh read_vtu_raw(const std::string& path, std::string text);
+RawTetMesh read_gmsh_raw(const std::string& path, const std::string& text);
 
 }  // namespace advol::detail

@@ -173,8 +173,7 @@ class MshParser {
 
 }  // namespace
 
-RawTetMesh read_gmsh_raw(const std::string& path) {
-  const std::string text = read_whole_file(path);
+RawTetMesh read_gmsh_raw(const std::string& path, const std::string& text) {
   // The header is read by hand: a binary file has NUL bytes after it, which TextCursor refuses.
   const size_t at = text.find("$MeshFormat");
   if (at == std::string::npos || text.find_first_not_of(" \t\r\n") != at)

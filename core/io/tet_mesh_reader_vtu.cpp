@@ -182,8 +182,8 @@ bool is_lower_dimensional(long long type) { return type >= 1 && type <= 9; }
 
 }  // namespace
 
-RawTetMesh read_vtu_raw(const std::string& path) {
-  const VtuText vtu(path, read_whole_file(path));
+RawTetMesh read_vtu_raw(const std::string& path, std::string whole_text) {
+  const VtuText vtu(path, std::move(whole_text));
   const std::string& text = vtu.text();
   const Element file = vtu.require("VTKFile", 0, text.size());
   if (attribute_or(file, "type", "") != "UnstructuredGrid")

@@ -83,10 +83,14 @@ nlohmann::json load_json_file(const std::string& path) {
   if (!in) throw file_error(path, "cannot open config");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  return parse_json_text(path, buffer.str());
+}
+
+nlohmann::json parse_json_text(const std::string& name, const std::string& text) {
   try {
-    return nlohmann::json::parse(buffer.str());
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw file_error(path, std::string("invalid JSON: ") + e.what());
+    throw file_error(name, std::string("invalid JSON: ") + e.what());
   }
 }
 

@@ -41,6 +41,8 @@ MeshConfig parse_mesh_config(const nlohmann::json& json);
 
 // Reads a JSON file (InputError naming the file on a parse error).
 nlohmann::json load_json_file(const std::string& path);
+// Parses JSON text (InputError "name: invalid JSON: ..." on a parse error); load_json_file's core.
+nlohmann::json parse_json_text(const std::string& name, const std::string& text);
 
 // Applies "a.b.c=value" to a JSON object: value is parsed as JSON if it is valid JSON, else taken as a
 // string. Creates intermediate objects.
