@@ -2,6 +2,7 @@
 
 #include "core/io/json_options.h"
 #include "strategies/refinement/longest_edge_refinement.h"
+#include "strategies/refinement/split_collapse_refinement.h"
 #include "strategies/refinement/no_refinement.h"
 #include "strategies/refinement/thesis_red_refinement.h"
 #include "strategies/smoothing/laplacian_smoother.h"
@@ -55,6 +56,7 @@ const std::vector<StrategyInfo>& known_strategies() {
       {"smoother", "quality", "barrier-energy descent on mean ratio; boundary moves tangentially (front fairing)"},
       {"refinement", "thesis_red", "the thesis's: red refinement around edges > l, repaired with 2-2/4-4 flips"},
       {"refinement", "longest_edge", "longest-edge bisection of every tet with an edge > l"},
+      {"refinement", "split_collapse", "edges > 4/3 l bisected, edges < 4/5 l collapsed, quality flips"},
       {"refinement", "none", "no refinement"},
   };
   return list;
@@ -113,6 +115,9 @@ Made<RefinementPolicy> make_refinement(const nlohmann::json& spec) {
   } else if (name == "longest_edge") {
     const auto o = LongestEdgeRefinementOptions::read(in);
     made = {std::make_unique<LongestEdgeRefinement>(o), with_name(name, o.to_json())};
+  } else if (name == "split_collapse") {
+    const auto o = SplitCollapseOptions::read(in);
+    made = {std::make_unique<SplitCollapseRefinement>(o), with_name(name, o.to_json())};
   } else {
     made = {std::make_unique<NoRefinement>(), with_name(name, nlohmann::json::object())};
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -66,6 +67,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   TetMesh& mesh = result.mesh;
   MoveGuard guard(mesh, in.target, in.target_tree, o.target_edge_length, o.guard);
   const ActivityOptions activity_options{o.inactive_threshold, o.field_tolerance};
+  in.smoother.attach_target(&in.queries.closest);
 
   auto smooth = [&](int passes, MoveStats& stats) {
     for (int k = 0; k < passes; ++k) stats += in.smoother.smooth(mesh, guard);
@@ -79,6 +81,13 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
 
     auto t = Clock::now();
     auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options);
+    if (const std::vector<double>* was_active = mesh.vertex_attributes.find("active");
+        was_active && o.reactivation_factor > 1) {
+      const double reactivation_distance = o.reactivation_factor * o.inactive_threshold;
+      for (int v : guard.boundary().boundary_vertices())
+        if (activity[v].active && (*was_active)[v] == 0 && activity[v].distance <= reactivation_distance)
+          activity[v].active = activity[v].by_ray = false;
+    }
     if (o.freeze_after_stalled_iterations > 0) {
       // Progress = the vertex's distance to T shrinking by 1% of its best so far; smoothing can undo an
       // advance, so a vertex may move every iteration and still make none.
@@ -115,7 +124,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       result.iterations = it - 1;
       break;
     }
+    const MoveGuard::Refusals refused_before = guard.refusals();
     rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, o);
+    rep.advance_refusals = guard.refusals() - refused_before;
     rep.seconds.advance = since(t);
 
     t = Clock::now();
@@ -144,17 +155,27 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     if (o.timeout_seconds > 0 && rep.elapsed_seconds > o.timeout_seconds) { result.stop_reason = "timeout"; break; }
     if (o.max_tets > 0 && mesh.num_live_tets() > o.max_tets) { result.stop_reason = "tet cap"; break; }
   }
-  if (o.project_at_end) result.projection_moves = project_boundary(mesh, guard, in.queries.closest, o.inactive_threshold);
+  // Converged: every boundary vertex goes onto T (thesis 3.6), frozen ones included, however far.
+  // Stopped by a cap: only those near T (inactive ones sit up to reactivation_factor * d away), so an
+  // unfinished front is left where it stopped.
+  const double projection_reach = result.converged ? std::numeric_limits<double>::infinity()
+                                                   : std::max(1.0, o.reactivation_factor) * o.inactive_threshold;
+  if (o.project_at_end) result.projection_moves = project_boundary(mesh, guard, in.queries.closest, projection_reach);
   // Final quality pass: no vertex is active any more, so the smoother keeps the boundary on the
   // projected surface and refinement only splits and flips.
   std::vector<double>& active = mesh.vertex_attributes.get_or_add("active");
   std::fill(active.begin(), active.end(), 0.0);
+  // Each round ends with the boundary back on T (the smoother keeps inactive vertices at their
+  // distance from T, refinement splits boundary edges at chord midpoints); a last refinement removes
+  // what that final projection flattened.
   for (int k = 0; k < o.final_quality_passes; ++k) {
     in.smoother.smooth(mesh, guard);
     in.refinement.refine(mesh, o.target_edge_length);
     mesh.compact();
     guard.rebuild();
+    if (o.project_at_end) result.projection_moves += project_boundary(mesh, guard, in.queries.closest, projection_reach);
   }
+  if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();
   result.seconds = since(t_start);
   return result;

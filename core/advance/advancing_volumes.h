@@ -25,6 +25,11 @@ struct AdvanceOptions {
   // row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
   // forever. 0 = never (the thesis's behaviour).
   int freeze_after_stalled_iterations = 0;
+  // Hysteresis: a vertex that was inactive stays inactive until its distance to T exceeds
+  // reactivation_factor * d. Smoothing slides inactive vertices along M's boundary, a chordal
+  // surface slightly inside T; without hysteresis that drift re-activates them over and over and
+  // the run never converges. 1 = the thesis's rule (no hysteresis).
+  double reactivation_factor = 1.0;
   int max_iterations = 1000;
   double timeout_seconds = 0;      // 0 = none
   long long max_tets = 0;          // 0 = none
@@ -50,6 +55,7 @@ struct IterationReport {
   int frozen_vertices = 0;
   int fronts = 0;
   MoveStats advance_moves, smooth_moves;
+  MoveGuard::Refusals advance_refusals;  // why advance attempts were refused (each halving counts)
   RefineStats refine;
 };
 

@@ -44,7 +44,12 @@ class MoveGuard {
   const GuardOptions& options() const { return options_; }
 
   // Counters of why moves were refused (first failing check per attempt).
-  struct Refusals { long long inverted = 0, self_intersection = 0, target_crossing = 0; };
+  struct Refusals {
+    long long inverted = 0, self_intersection = 0, target_crossing = 0;
+    Refusals operator-(const Refusals& o) const {
+      return {inverted - o.inverted, self_intersection - o.self_intersection, target_crossing - o.target_crossing};
+    }
+  };
   const Refusals& refusals() const { return refusals_; }
   // Wall time spent inside the validity checks so far.
   double check_seconds() const { return check_seconds_; }

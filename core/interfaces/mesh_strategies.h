@@ -19,11 +19,11 @@ class StartShape {
 };
 
 struct RefineStats {
-  long long long_edges = 0, splits = 0, flips = 0, postponed = 0, unflippable = 0;
+  long long long_edges = 0, splits = 0, collapses = 0, peeled = 0, flips = 0, postponed = 0, unflippable = 0;
 };
 
 // Changes M's connectivity so that no edge is longer than the target edge length (and, for quality
-// policies, improves shapes). Must leave M valid: positive tets, same boundary shape.
+// policies, removes edges that are too short and improves shapes). Must leave M valid: positive tets, same boundary shape.
 class RefinementPolicy {
  public:
   virtual ~RefinementPolicy() = default;
@@ -40,11 +40,16 @@ struct MoveStats {
   }
 };
 
+class ClosestPointQuery;
+
 // Moves vertices of M to improve shapes; every move goes through the guard.
 class Smoother {
  public:
   virtual ~Smoother() = default;
   virtual MoveStats smooth(TetMesh& mesh, MoveGuard& guard) = 0;
+  // The loop hands over T's exact closest-point query before the first pass (it must outlive the
+  // runs); smoothers that keep vertices near T use it, others ignore it.
+  virtual void attach_target(const ClosestPointQuery* target) {}
 };
 
 }  // namespace advol

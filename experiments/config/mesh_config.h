@@ -22,6 +22,7 @@ struct MeshConfig {
   double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
   int max_bisections = 5;
   int freeze_after_stalled_iterations = 0;  // 0: never (thesis)
+  double reactivation_factor = 1.0;         // an inactive vertex turns active again beyond this x d (1: thesis)
   int smoothing_after_advance = 1;
   int smoothing_after_refine = 1;
   bool project_at_end = true;

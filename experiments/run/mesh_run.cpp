@@ -133,6 +133,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.final_quality_passes = config.final_quality_passes;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
+  o.reactivation_factor = config.reactivation_factor;
 
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);

@@ -6,6 +6,7 @@
 
 #include "core/advance/fronts.h"
 #include "core/advance/move_guard.h"
+#include "core/interfaces/target_queries.h"
 #include "core/quality/tet_quality.h"
 #include "strategies/smoothing/surface_projector.h"
 
@@ -77,6 +78,15 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
                    TargetCheck::kNoCrossing, stats);
     }
     const Vec3 normal = on_boundary ? boundary_vertex_normal(mesh, boundary, v) : Vec3::Zero();
+    // Inactive boundary vertices keep their distance to T: back onto the offset of T through them.
+    const bool keep_offset = on_boundary && !on_front && target_;
+    const double offset = keep_offset ? target_->closest(mesh.positions[v]).distance : 0.0;
+    auto constrain = [&](const Vec3& cand) -> Vec3 {
+      if (!on_boundary || on_front) return cand;
+      if (!keep_offset) return before.project(cand);
+      const ClosestPoint c = target_->closest(cand);
+      return c.distance > 0 ? Vec3(c.point + (offset / c.distance) * (cand - c.point)) : cand;
+    };
     for (int step = 0; step < options_.steps_per_vertex; ++step) {
       const Vec3 x = mesh.positions[v];
       const double e0 = star_energy(mesh, star, v, x, p_exp);
@@ -99,8 +109,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       double alpha = options_.initial_step * h_edge;
       bool moved = false;
       for (int k = 0; k <= options_.line_search_halvings && !moved; ++k, alpha *= 0.5) {
-        Vec3 cand = x + alpha * dir;
-        if (on_boundary && !on_front) cand = before.project(cand);
+        const Vec3 cand = constrain(x + alpha * dir);
         if (star_energy(mesh, star, v, cand, p_exp) >= e0) continue;
         const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
         moved = o != MoveOutcome::kUndone;

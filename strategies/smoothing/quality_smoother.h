@@ -3,7 +3,8 @@
 // on a barrier energy of its star, sum over its tets of (1 / mean_ratio)^p, which grows without bound as
 // a tet flattens (so the worst tets dominate and none may degenerate). Boundary vertices move only within
 // their tangent plane and are put back onto the pre-smoothing boundary, so the front cannot crumple or
-// shrink. Backtracking line search on the energy; every move guarded.
+// shrink; inactive boundary vertices (near T) are put back at their distance from T instead, since
+// M's own boundary is a chordal surface inside T and sliding along it, pass after pass, shrinks M. Backtracking line search on the energy; every move guarded.
 #include <nlohmann/json.hpp>
 
 #include "core/interfaces/mesh_strategies.h"
@@ -36,9 +37,11 @@ class QualitySmoother : public Smoother {
  public:
   explicit QualitySmoother(QualitySmootherOptions o) : options_(o) {}
   MoveStats smooth(TetMesh& mesh, MoveGuard& guard) override;
+  void attach_target(const ClosestPointQuery* target) override { target_ = target; }
 
  private:
   QualitySmootherOptions options_;
+  const ClosestPointQuery* target_ = nullptr;
 };
 
 // The barrier energy of v's star with v at p: sum of (1/mean_ratio)^exponent, +inf if any tet is not

@@ -1,0 +1,116 @@
+#include "core/ops/short_edge_collapse.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "core/ops/edge_collapse.h"
+#include "core/quality/tet_quality.h"
+
+namespace advol {
+namespace {
+
+struct ShortEdge {
+  double squared_length;
+  std::array<int, 2> edge;  // sorted ids
+  bool operator<(const ShortEdge& o) const {
+    if (squared_length != o.squared_length) return squared_length < o.squared_length;
+    return edge < o.edge;
+  }
+};
+
+double mean_ratio(const TetMesh& m, const Tet& t) {
+  return tet_mean_ratio(m.positions[t[0]], m.positions[t[1]], m.positions[t[2]], m.positions[t[3]]);
+}
+
+// The worst mean ratio a plan leaves, or -1 if it fails the length rule.
+double planned_worst(const TetMesh& m, const CollapsePlan& plan, int keep, double max_squared) {
+  double worst = 1;
+  for (const Tet& t : plan.new_tets) {
+    for (int u : t)
+      if (u != keep && (m.positions[u] - m.positions[keep]).squaredNorm() > max_squared) return -1;
+    worst = std::min(worst, mean_ratio(m, t));
+  }
+  return worst;
+}
+
+double replaced_worst(const TetMesh& m, const CollapsePlan& plan) {
+  double worst = 1;
+  for (int t : plan.old_tets) worst = std::min(worst, mean_ratio(m, m.tets[t]));
+  return worst;
+}
+
+std::vector<ShortEdge> short_edges(const TetMesh& mesh, double min_squared) {
+  std::vector<ShortEdge> out;
+  for (int t = 0; t < mesh.tet_slots(); ++t) {
+    if (!mesh.alive(t)) continue;
+    const Tet& v = mesh.tets[t];
+    for (const auto& e : kTetEdge) {
+      const double sq = (mesh.positions[v[e[0]]] - mesh.positions[v[e[1]]]).squaredNorm();
+      if (sq < min_squared) out.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end(), [](const ShortEdge& x, const ShortEdge& y) { return x.edge == y.edge; }),
+            out.end());
+  return out;
+}
+
+}  // namespace
+
+ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_length, double max_edge_length,
+                                            const ShortEdgeCollapseOptions& o) {
+  if (!(min_edge_length > 0) || !(max_edge_length > min_edge_length) || !std::isfinite(max_edge_length))
+    throw std::invalid_argument("collapse_short_edges: need 0 < min_edge_length < max_edge_length, finite");
+  const double min_squared = min_edge_length * min_edge_length;
+  const double max_squared = max_edge_length * max_edge_length;
+  ShortEdgeCollapseStats s;
+  for (int pass = 0; pass < o.max_passes; ++pass) {
+    const std::vector<ShortEdge> candidates = short_edges(mesh, min_squared);
+    if (candidates.empty()) break;
+    ++s.passes;
+    s.short_edges += static_cast<long long>(candidates.size());
+    const long long before = s.collapses;
+    for (const ShortEdge& c : candidates) {
+      const int a = c.edge[0], b = c.edge[1];
+      if (mesh.vertex_tet[a] == kNoTet || mesh.vertex_tet[b] == kNoTet) continue;  // removed this pass
+      if ((mesh.positions[a] - mesh.positions[b]).squaredNorm() >= min_squared) continue;
+      const bool a_boundary = mesh.is_boundary_vertex(a), b_boundary = mesh.is_boundary_vertex(b);
+      if (a_boundary && b_boundary) { ++s.skipped_boundary; continue; }
+      // (keep, remove) directions that leave the boundary alone: only an interior vertex goes.
+      std::vector<std::array<int, 2>> directions;
+      if (!b_boundary) directions.push_back({a, b});
+      if (!a_boundary) directions.push_back({b, a});
+      CollapsePlan best;
+      double best_worst = -2;
+      OpRefusal last_refusal = OpRefusal::kNone;
+      bool too_long = false;
+      for (const auto& d : directions) {
+        CollapsePlan plan = plan_edge_collapse(mesh, d[0], d[1]);
+        if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
+        const double worst = planned_worst(mesh, plan, d[0], max_squared);
+        if (worst < 0) { too_long = true; continue; }
+        if (worst < std::min(replaced_worst(mesh, plan), o.min_quality)) continue;
+        if (worst > best_worst) { best_worst = worst; best = std::move(plan); }
+      }
+      if (best_worst > -2) {
+        apply_edge_collapse(mesh, best);
+        ++s.collapses;
+      } else if (too_long) {
+        ++s.refused_length;
+      } else if (last_refusal == OpRefusal::kWouldInvert) {
+        ++s.refused_inversion;
+      } else if (last_refusal != OpRefusal::kNone) {
+        ++s.refused_topology;
+      } else {
+        ++s.refused_quality;
+      }
+    }
+    if (s.collapses == before) break;
+  }
+  return s;
+}
+
+}  // namespace advol

@@ -1,0 +1,34 @@
+#pragma once
+// Coarsening: collapses edges shorter than a minimum length, shortest first, so that a mesh refined
+// more than it needs (a start tet bisected down to l, a boundary layer split as the front passed)
+// comes back to the target size. Only interior vertices are removed, so M's boundary, and with it
+// the embedding, is unchanged; boundary vertices are kept and may absorb interior neighbours.
+//
+// A collapse is accepted when the link condition holds, every new tet is positively oriented (exact),
+// no new edge is longer than `max_edge_length` (so a later split does not undo it), and the worst
+// mean ratio of the new tets is at least min(worst mean ratio of the tets they replace, min_quality).
+// When both ends are interior, the direction that leaves the better worst tet is taken.
+//
+// Deterministic: candidates sorted by (length, sorted ids).
+#include "core/mesh/tet_mesh.h"
+
+namespace advol {
+
+struct ShortEdgeCollapseOptions {
+  double min_quality = 0.2;  // mean ratio a collapse may go down to (never below what it replaces)
+  int max_passes = 3;
+};
+
+struct ShortEdgeCollapseStats {
+  long long passes = 0;
+  long long short_edges = 0;  // candidates, summed over passes
+  long long collapses = 0;
+  long long refused_topology = 0, refused_inversion = 0, refused_quality = 0, refused_length = 0;
+  long long skipped_boundary = 0;  // both ends on the boundary
+};
+
+// Throws std::invalid_argument unless 0 < min_edge_length < max_edge_length, both finite.
+ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_length, double max_edge_length,
+                                            const ShortEdgeCollapseOptions& options = {});
+
+}  // namespace advol
