@@ -1,4 +1,4 @@
-// Cost of the local mesh operators and of one pass of the passes built on them: edge splits, flips
+// Cost of the local mesh operators and of one pass of the passes built on them: edge splits, collapse, flips
 // (each timed with its inverse so the mesh returns to where it started), red refinement around one
 // long edge, one guarded vertex move against the target, one smoothing pass, one quality-flip pass.
 // Operators that have no cheap inverse run on a fresh copy made with the timer paused.
@@ -17,6 +17,7 @@
 #include "core/geometry/aabb_tree.h"
 #include "core/geometry/predicates.h"
 #include "core/io/surface_reader.h"
+#include "core/ops/edge_collapse.h"
 #include "core/ops/edge_split.h"
 #include "core/ops/flips.h"
 #include "core/ops/quality_flips.h"
@@ -80,6 +81,20 @@ BENCHMARK(BM_OpSplitInteriorEdge);
 
 static void BM_OpSplitBoundaryEdge(benchmark::State& state) { bench_split(state, true); }
 BENCHMARK(BM_OpSplitBoundaryEdge);
+
+// Split an interior edge, then collapse the new vertex back into one end: one iteration = both (the
+// mesh returns to its start, so the collapse's cost is this minus BM_OpSplitInteriorEdge's).
+static void BM_OpSplitThenCollapse(benchmark::State& state) {
+  const TetMesh& original = ball3();
+  const auto [a, b] = find_edge(original, false);
+  TetMesh m = original;
+  for (auto _ : state) {
+    const OpResult s = split_edge(m, a, b);
+    if (!s || !collapse_edge(m, a, s.new_vertex)) state.SkipWithError("split or collapse refused");
+  }
+  state.SetItemsProcessed(2 * state.iterations());
+}
+BENCHMARK(BM_OpSplitThenCollapse);
 
 // 2-3 on the shared face 0,1,2 of two tets, then 3-2 on the new edge 3-4: one iteration = both.
 static void BM_OpFlip23Then32(benchmark::State& state) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -155,11 +154,10 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     if (o.timeout_seconds > 0 && rep.elapsed_seconds > o.timeout_seconds) { result.stop_reason = "timeout"; break; }
     if (o.max_tets > 0 && mesh.num_live_tets() > o.max_tets) { result.stop_reason = "tet cap"; break; }
   }
-  // Converged: every boundary vertex goes onto T (thesis 3.6), frozen ones included, however far.
-  // Stopped by a cap: only those near T (inactive ones sit up to reactivation_factor * d away), so an
-  // unfinished front is left where it stopped.
-  const double projection_reach = result.converged ? std::numeric_limits<double>::infinity()
-                                                   : std::max(1.0, o.reactivation_factor) * o.inactive_threshold;
+  // Boundary vertices near T go onto it (thesis 3.6; inactive ones sit up to reactivation_factor * d
+  // away). Vertices frozen far from T stay where they stopped: dragging them onto T across a whole
+  // region flattens the tets behind them.
+  const double projection_reach = std::max(1.0, o.reactivation_factor) * o.inactive_threshold;
   if (o.project_at_end) result.projection_moves = project_boundary(mesh, guard, in.queries.closest, projection_reach);
   // Final quality pass: no vertex is active any more, so the smoother keeps the boundary on the
   // projected surface and refinement only splits and flips.
@@ -177,6 +175,17 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   }
   if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();
+  // No active front left is not success if frozen vertices never reached T: say so.
+  if (result.converged) {
+    guard.rebuild();
+    for (int v : guard.boundary().boundary_vertices())
+      if (in.queries.closest.closest(mesh.positions[v]).distance > projection_reach) ++result.left_away_from_target;
+    if (result.left_away_from_target > 0) {
+      result.converged = false;
+      result.stop_reason = "stalled: " + std::to_string(result.left_away_from_target) +
+                           " boundary vertices frozen away from the target";
+    }
+  }
   result.seconds = since(t_start);
   return result;
 }

@@ -69,7 +69,9 @@ class IterationObserver {
 struct AdvanceResult {
   TetMesh mesh;
   bool converged = false;
-  std::string stop_reason;  // "converged", "iteration cap", "timeout", "tet cap", "stopped by observer"
+  // "converged", "iteration cap", "timeout", "tet cap", "stopped by observer", "stalled: ..."
+  std::string stop_reason;
+  int left_away_from_target = 0;  // boundary vertices farther than the projection reach from T at the end
   int iterations = 0;
   MoveStats projection_moves;
   double seconds = 0;
