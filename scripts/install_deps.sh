@@ -11,6 +11,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev      # exact geometric predicates
   parallel                                # sweep scale-out test
   python3-matplotlib python3-numpy        # advol report (plots through /usr/bin/python3)
+  clang libclang-rt-dev                   # libFuzzer and its sanitizer runtimes (scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 // VTK XML UnstructuredGrid (.vtu) reader, ASCII data only: enough XML to find the Piece, its
 // Points, Cells, PointData and CellData, and the numbers inside each DataArray.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 
@@ -176,6 +177,10 @@ int components_of(const VtuText& vtu, const Element& e) {
              : 1;
 }
 
+// True for a whole number in [0, limit]: only then may a double read from the file be cast to an
+// integer (a cast of an out-of-range double is undefined behaviour).
+bool whole_number_in(double x, double limit) { return x >= 0 && x <= limit && x == std::floor(x); }
+
 // Cell types that carry no volume and are skipped: vertex, poly-vertex, line, poly-line,
 // triangle, triangle strip, polygon, pixel, quad.
 bool is_lower_dimensional(long long type) { return type >= 1 && type <= 9; }
@@ -214,7 +219,7 @@ RawTetMesh read_vtu_raw(const std::string& path, std::string whole_text) {
   const std::vector<double> offsets = vtu.numbers(cell_arrays["offsets"], nc, "offsets");
   const std::vector<double> types = vtu.numbers(cell_arrays["types"], nc, "types");
   const double total = nc ? offsets.back() : 0.0;
-  if (total < 0 || total > static_cast<double>(text.size()))
+  if (!whole_number_in(total, static_cast<double>(text.size())))
     vtu.fail(cell_arrays["offsets"].content_begin, "the last offset is impossible for this file");
   const std::vector<double> connectivity = vtu.numbers(cell_arrays["connectivity"], static_cast<size_t>(total), "connectivity");
 
@@ -222,8 +227,13 @@ RawTetMesh read_vtu_raw(const std::string& path, std::string whole_text) {
   double begin = 0;
   for (size_t c = 0; c < nc; ++c) {
     const double end = offsets[c];
-    if (end < begin || end != static_cast<double>(static_cast<long long>(end)))
-      vtu.fail(cell_arrays["offsets"].content_begin, "offsets are not increasing integers (cell " + std::to_string(c) + ")");
+    // Every offset is checked before it indexes `connectivity`, which holds `total` values.
+    if (end < begin || !whole_number_in(end, total))
+      vtu.fail(cell_arrays["offsets"].content_begin,
+               "offsets are not increasing integers up to the last one (cell " + std::to_string(c) + ")");
+    if (!whole_number_in(types[c], 255))  // VTK cell types are bytes
+      vtu.fail(cell_arrays["types"].content_begin,
+               "cell " + std::to_string(c) + " has type " + format_double(types[c]) + ", not a VTK cell type");
     const long long type = static_cast<long long>(types[c]);
     if (type == kVtkTetra) {
       if (end - begin != 4)

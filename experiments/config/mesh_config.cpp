@@ -91,7 +91,8 @@ nlohmann::json load_json_file(const std::string& path) {
 nlohmann::json parse_json_text(const std::string& name, const std::string& text) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double ("1e400").
     throw file_error(name, std::string("invalid JSON: ") + e.what());
   }
 }
@@ -101,7 +102,9 @@ void apply_override(nlohmann::json& config, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0) throw InputError("--set " + assignment + ": expected key=value");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   nlohmann::json value;
-  try { value = nlohmann::json::parse(text); } catch (const nlohmann::json::parse_error&) { value = text; }
+  // Not JSON (or a number beyond a double, out_of_range): the text itself, which the strict parse refuses
+  // where a number is expected.
+  try { value = nlohmann::json::parse(text); } catch (const nlohmann::json::exception&) { value = text; }
   nlohmann::json* node = &config;
   size_t start = 0;
   while (true) {
