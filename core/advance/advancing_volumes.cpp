@@ -88,14 +88,25 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
           activity[v].active = activity[v].by_ray = false;
     }
     if (o.freeze_after_stalled_iterations > 0) {
-      // Progress = the vertex's distance to T shrinking by 1% of its best so far; smoothing can undo an
-      // advance, so a vertex may move every iteration and still make none.
+      // Progress = the vertex's distance to T shrinking by 1% of its best so far, or the vertex getting
+      // l/4 away from where it last made progress. Distance alone is blind to a front travelling
+      // along a tube (a leg, a finger), where the distance to the walls stays the tube's radius;
+      // displacement alone is blind to the last approach to T, where steps shrink with the distance.
+      // Both are net measures: smoothing can undo an advance, so a vertex may move every iteration
+      // and still make no progress.
       std::vector<double>& stalled = mesh.vertex_attributes.get_or_add("stalled_iterations");
       std::vector<double>& best = mesh.vertex_attributes.get_or_add("best_distance", 0.0);
+      std::vector<double>* anchor[3] = {&mesh.vertex_attributes.get_or_add("progress_anchor_x"),
+                                        &mesh.vertex_attributes.get_or_add("progress_anchor_y"),
+                                        &mesh.vertex_attributes.get_or_add("progress_anchor_z")};
+      const double travel = 0.25 * o.target_edge_length;
       for (int v = 0; v < mesh.num_vertices(); ++v) {
         if (!activity[v].active) continue;
-        if (best[v] <= 0 || activity[v].distance < 0.99 * best[v]) {
+        const Vec3 at((*anchor[0])[v], (*anchor[1])[v], (*anchor[2])[v]);
+        if (best[v] <= 0 || activity[v].distance < 0.99 * best[v] ||
+            (mesh.positions[v] - at).norm() > travel) {
           best[v] = activity[v].distance;
+          for (int k = 0; k < 3; ++k) (*anchor[k])[v] = mesh.positions[v][k];
           stalled[v] = 0;
         } else if (++stalled[v] >= o.freeze_after_stalled_iterations) {
           activity[v].active = false;

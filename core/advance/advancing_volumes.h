@@ -21,8 +21,8 @@ struct AdvanceOptions {
   double speed_factor = 0.5;       // step = speed_factor * distance ...
   double max_step = 0;             // ... capped at this absolute length
   double max_step_local = 0;       // ... and at this fraction of the vertex's mean edge length (0: off)
-  // A front vertex that makes no progress (moves less than 1% of its step) this many iterations in a
-  // row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
+  // A front vertex that makes no progress (its distance to T does not shrink by 1% and it does not
+  // travel l/4) this many iterations in a row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
   // forever. 0 = never (the thesis's behaviour).
   int freeze_after_stalled_iterations = 0;
   // Hysteresis: a vertex that was inactive stays inactive until its distance to T exceeds
