@@ -111,6 +111,13 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       for (int k = 0; k <= options_.line_search_halvings && !moved; ++k, alpha *= 0.5) {
         const Vec3 cand = constrain(x + alpha * dir);
         if (star_energy(mesh, star, v, cand, p_exp) >= e0) continue;
+        if (keep_offset) {
+          // The guard's own bisection would cut straight from x toward cand, off the offset surface
+          // (toward T wherever T is concave); here a refused step is halved along the surface instead.
+          if (!guard.position_is_valid(v, cand, TargetCheck::kNoCrossing)) continue;
+          moved = guard.move(v, cand, TargetCheck::kNoCrossing, stats) == MoveOutcome::kAccepted;
+          break;
+        }
         const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
         moved = o != MoveOutcome::kUndone;
         if (!moved) break;  // refused for a reason the energy cannot see (intersection): give up here
