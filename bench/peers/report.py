@@ -27,18 +27,35 @@ def _median(values):
     return statistics.median(values) if values else None
 
 
+# A mesh that holds less than this fraction of the input's volume is flagged in the status column:
+# a run can end normally (exit 0) with part of the volume left empty.
+UNDERFILLED = 0.9
+
+
+def _underfilled(r):
+    q = r.get("quality") or {}
+    return q.get("volume_ratio") is not None and q["volume_ratio"] < UNDERFILLED
+
+
+def _status(r):
+    if _underfilled(r):
+        return f"{r['status']}, fills only {100 * r['quality']['volume_ratio']:.0f}% of the volume"
+    return r["status"]
+
+
 def _row(r):
     q = r.get("quality") or {}
     edge = r.get("mean_edge")
-    return [r["tool"], r["status"], _fmt(r.get("wall_s"), fixed=2), _fmt(r.get("cpu_s"), fixed=2),
+    vol = q.get("volume_ratio")
+    return [r["tool"], _status(r), _fmt(r.get("wall_s"), fixed=2), _fmt(r.get("cpu_s"), fixed=2),
             _fmt((r["peak_kb"] / 1024) if r.get("peak_kb") else None, fixed=0), _fmt(q.get("tets")),
             _fmt(edge / r["l"] if edge else None, fixed=2), _fmt(q.get("min_sj"), fixed=3),
             _fmt(q.get("mean_sj"), fixed=3), _fmt(q.get("min_dihedral"), fixed=2),
-            _fmt(q.get("hausdorff_pct")), _fmt(q.get("mean_dist_pct"))]
+            _fmt(q.get("hausdorff_pct")), _fmt(q.get("mean_dist_pct")), _fmt(100 * vol if vol is not None else None, fixed=1)]
 
 
 MODEL_HEADER = ["tool", "status", "time s", "CPU s", "peak MB", "tets", "mean edge / l", "min SJ", "mean SJ",
-                "min dihedral deg", "Hausdorff max %", "mean dist %"]
+                "min dihedral deg", "Hausdorff max %", "mean dist %", "volume %"]
 
 
 def _table(header, rows):
@@ -77,10 +94,11 @@ def _summary(records, models):
                      _fmt(_median([x["min_dihedral"] for x in q]), fixed=2),
                      _fmt(_median([x["hausdorff_pct"] for x in q])),
                      _fmt(_median([x["mean_dist_pct"] for x in q])),
+                     _fmt(_median([100 * x["volume_ratio"] for x in q]), fixed=1),
                      "—" if tool == "advol" or not ratios else f"{_median(ratios):.2f} / {_median(cpu_ratios):.2f} ({len(ratios)})"])
     header = ["tool", "ok", "meshed", "median time s", "max time s", "median CPU s", "median peak MB", "median tets",
               "median KB / tet", "median mean edge / l", "median min SJ", "median mean SJ", "median min dihedral",
-              "median Hausdorff %", "median mean dist %", "advol / tool: wall, CPU (models)"]
+              "median Hausdorff %", "median mean dist %", "median volume %", "advol / tool: wall, CPU (models)"]
     return _table(header, rows)
 
 
@@ -118,7 +136,8 @@ def write(records, opts, manifest_order):
         f"Target edge length l = {opts.edge:g} x the bbox diagonal of each model; every tool on one thread; "
         f"hard timeout {opts.timeout:g} s per run. Quality and distances: `advol quality OUT --surface MODEL --json` "
         "(SJ = scaled Jacobian; Hausdorff = two-sided, % of the diagonal; mean dist = mean of the two one-sided mean "
-        "distances, %). mean edge / l: mean length of the output's edges over l, to compare sizes.",
+        "distances, %). mean edge / l: mean length of the output's edges over l, to compare sizes. volume %: "
+        "the mesh's volume over the surface's.",
     ]
     out += [""] + list(opts.note)
     out += ["", "## Summary", "",
@@ -131,6 +150,11 @@ def write(records, opts, manifest_order):
                 f"{sum(r['tool'] == 'advol' for r in records)} models** (status column: stopped by its own "
                 "time limit, or killed by the hard timeout): its times there are times to the stop, not to a "
                 "converged mesh, and its quality figures are those of the unfinished mesh.", ""]
+    underfilled = [r for r in records if _underfilled(r)]
+    if underfilled:
+        names = ", ".join(f"{r['tool']} on {r['model']} ({100 * r['quality']['volume_ratio']:.0f}%)" for r in underfilled)
+        out += [f"**{len(underfilled)} meshes fill less than {100 * UNDERFILLED:.0f}% of the input's volume** "
+                f"(volume % = mesh volume / surface volume; their Hausdorff distance shows the missing part): {names}.", ""]
     out += [
             "Commands (one model shown; the others differ only in paths and l):", "", _commands(records, models)]
     by = {(r["tool"], r["model"]): r for r in records}
