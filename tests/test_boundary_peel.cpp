@@ -4,20 +4,11 @@
 #include "core/mesh/tet_mesh.h"
 #include "core/ops/boundary_peel.h"
 #include "tests/mesh_builders.h"
+#include "tests/mesh_checks.h"
 
 using namespace advol;
 using namespace advol::test;
 
-namespace {
-
-void require_closed_and_valid(const TetMesh& m, double volume) {
-  const InvariantReport r = m.check_invariants();
-  INFO((r.problems.empty() ? std::string() : r.problems.front()));
-  REQUIRE(r.ok);
-  REQUIRE(m.total_volume() == Approx(volume).epsilon(1e-12));
-}
-
-}  // namespace
 
 TEST_CASE("a tet with three boundary faces is peeled and its apex goes", "[peel]") {
   TetMesh m = two_tets_sharing_face();  // apexes 3 and 4 each belong to one tet only
@@ -26,7 +17,7 @@ TEST_CASE("a tet with three boundary faces is peeled and its apex goes", "[peel]
   REQUIRE(peel_boundary_tet(m, upper));
   REQUIRE(m.vertex_tet[4] == kNoTet);
   m.compact();
-  require_closed_and_valid(m, below);
+  require_valid(m, below);
   REQUIRE(m.num_live_tets() == 1);
 }
 
@@ -34,7 +25,7 @@ TEST_CASE("a tet with two boundary faces is peeled when its inner edge is interi
   TetMesh m = cube_six_tets();  // every tet: two faces on the cube's sides, two on the diagonal 0-6
   REQUIRE(peel_boundary_tet(m, 0));
   m.compact();
-  require_closed_and_valid(m, 5.0 / 6.0);
+  require_valid(m, 5.0 / 6.0);
 }
 
 TEST_CASE("peeling refuses tets it would break the mesh for", "[peel]") {
@@ -45,7 +36,7 @@ TEST_CASE("peeling refuses tets it would break the mesh for", "[peel]") {
   SECTION("a tet with one boundary face") {
     TetMesh m = octahedron_ball();
     for (int t = 0; t < m.tet_slots(); ++t) REQUIRE(!peel_boundary_tet(m, t));
-    require_closed_and_valid(m, 4.0 / 3.0);
+    require_valid(m, 4.0 / 3.0);
   }
   SECTION("two boundary faces whose inner edge is already on the boundary") {
     // After peeling one Kuhn tet of the cube, its neighbours' inner edge 0-6 lies on the boundary.
@@ -68,6 +59,6 @@ TEST_CASE("peel_flat_boundary_tets removes only flat tets", "[peel]") {
   REQUIRE(s.peeled == 1);
   m.compact();
   REQUIRE(m.num_live_tets() == 1);
-  require_closed_and_valid(m, 1.0 / 6.0);  // the tet on z = -1 below the unit right triangle
+  require_valid(m, 1.0 / 6.0);  // the tet on z = -1 below the unit right triangle
   REQUIRE(peel_flat_boundary_tets(m, 0.1).peeled == 0);  // the lone tet stays
 }

@@ -12,30 +12,12 @@
 #include "core/ops/edge_split.h"
 #include "core/ops/short_edge_collapse.h"
 #include "tests/mesh_builders.h"
+#include "tests/mesh_checks.h"
 
 using namespace advol;
 using namespace advol::test;
 
 namespace {
-
-void require_valid(const TetMesh& m, double volume) {
-  const InvariantReport r = m.check_invariants();
-  INFO((r.problems.empty() ? std::string() : r.problems.front()));
-  REQUIRE(r.ok);
-  REQUIRE(m.total_volume() == Approx(volume).epsilon(1e-12));
-}
-
-std::vector<Tet> sorted_tets(const TetMesh& m) {
-  std::vector<Tet> out;
-  for (int t = 0; t < m.tet_slots(); ++t) {
-    if (!m.alive(t)) continue;
-    Tet v = m.tets[t];
-    std::sort(v.begin(), v.end());
-    out.push_back(v);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 std::vector<std::array<int, 3>> sorted_boundary(const TetMesh& m) {
   std::vector<std::array<int, 3>> out;
@@ -67,7 +49,7 @@ TetMesh cube_with_centre(const Vec3& centre) {
 
 TEST_CASE("collapsing the vertex a split made restores the mesh before the split", "[collapse]") {
   TetMesh m = cube_six_tets();
-  const std::vector<Tet> before = sorted_tets(m);
+  const std::vector<Tet> before = tet_set(m);
   const OpResult split = split_edge(m, 0, 6);  // the interior diagonal
   REQUIRE(split);
   REQUIRE(!m.is_boundary_vertex(split.new_vertex));
@@ -76,7 +58,7 @@ TEST_CASE("collapsing the vertex a split made restores the mesh before the split
   REQUIRE(r.new_tets.size() == 6);
   REQUIRE(m.vertex_tet[split.new_vertex] == kNoTet);
   require_valid(m, 1.0);
-  REQUIRE(sorted_tets(m) == before);
+  REQUIRE(tet_set(m) == before);
 }
 
 TEST_CASE("collapse of an interior vertex into a boundary one keeps the region", "[collapse]") {
@@ -92,11 +74,11 @@ TEST_CASE("collapse of an interior vertex into a boundary one keeps the region",
 
 TEST_CASE("collapse refuses to drag a boundary vertex into the interior", "[collapse]") {
   TetMesh m = octahedron_ball();
-  const std::vector<Tet> before = sorted_tets(m);
+  const std::vector<Tet> before = tet_set(m);
   const CollapsePlan plan = plan_edge_collapse(m, 0, 1);
   REQUIRE(plan.refusal == OpRefusal::kWrongConfiguration);
   REQUIRE(!collapse_edge(m, 0, 1));
-  REQUIRE(sorted_tets(m) == before);
+  REQUIRE(tet_set(m) == before);
 }
 
 TEST_CASE("the link condition refuses collapses that pinch or empty the mesh", "[collapse]") {

@@ -19,37 +19,12 @@
 #include "core/ops/red_refinement.h"
 #include "core/quality/tet_quality.h"
 #include "tests/mesh_builders.h"
+#include "tests/mesh_checks.h"
 
 using namespace advol;
 using namespace advol::test;
 
 namespace {
-
-// Invariants, exact positivity of every live tet and the volume the mesh must still have.
-void require_valid(const TetMesh& m, double volume) {
-  const InvariantReport r = m.check_invariants();
-  INFO((r.problems.empty() ? std::string() : r.problems.front()));
-  REQUIRE(r.ok);
-  for (int t = 0; t < m.tet_slots(); ++t) {
-    if (!m.alive(t)) continue;
-    const Tet& v = m.tets[t];
-    REQUIRE(orient3d(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]) > 0);
-  }
-  REQUIRE(m.total_volume() == Approx(volume).epsilon(1e-12));
-}
-
-// Live tets as sorted vertex sets (all are positive, so the set says everything).
-std::vector<Tet> tet_set(const TetMesh& m) {
-  std::vector<Tet> out;
-  for (int t = 0; t < m.tet_slots(); ++t) {
-    if (!m.alive(t)) continue;
-    Tet v = m.tets[t];
-    std::sort(v.begin(), v.end());
-    out.push_back(v);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 std::set<std::array<int, 2>> edge_set(const TetMesh& m) {
   std::set<std::array<int, 2>> edges;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -37,8 +38,17 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       destination[k] = mesh.positions[v] + step * n;
     }
     for (size_t k = 0; k < front.size(); ++k) {
-      if (destination[k] != mesh.positions[front[k]]) guard.move(front[k], destination[k], TargetCheck::kNoCrossing, stats);
-      else ++stats.undone;
+      const int v = front[k];
+      if (destination[k] == mesh.positions[v]) { ++stats.undone; continue; }
+      const long long crossings_before = guard.refusals().target_crossing;
+      const MoveOutcome outcome = guard.move(v, destination[k], TargetCheck::kNoCrossing, stats);
+      // Held back by T itself (a crease or a narrow passage of T over the umbrella): the front needs
+      // smaller faces here to follow T, so halve the local size, down to 2^-levels of l.
+      if (o.blocked_refinement_levels > 0 && outcome != MoveOutcome::kAccepted &&
+          guard.refusals().target_crossing > crossings_before) {
+        std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
+        scale[v] = std::max(std::ldexp(1.0, -o.blocked_refinement_levels), 0.5 * scale[v]);
+      }
     }
   }
   return stats;

@@ -11,6 +11,7 @@
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/ops/edge_sizing.h"
 
 namespace advol {
 
@@ -30,6 +31,10 @@ struct AdvanceOptions {
   // surface slightly inside T; without hysteresis that drift re-activates them over and over and
   // the run never converges. 1 = the thesis's rule (no hysteresis).
   double reactivation_factor = 1.0;
+  // A front vertex whose advance T itself refused (its umbrella would cross T) gets its local edge
+  // length halved (vertex attribute "size_scale", core/ops/edge_sizing.h), at most this many times,
+  // so the front refines where it must bend around a crease or into a narrow part. 0 = off (thesis).
+  int blocked_refinement_levels = 0;
   int max_iterations = 1000;
   double timeout_seconds = 0;      // 0 = none
   long long max_tets = 0;          // 0 = none

@@ -24,22 +24,33 @@ struct Candidate {
 }  // namespace
 
 LongestEdgeStats longest_edge_bisection(TetMesh& mesh, double max_edge_length, const LongestEdgeOptions& options) {
+  return longest_edge_bisection(mesh, EdgeSizing(max_edge_length), options);
+}
+
+LongestEdgeStats longest_edge_bisection(TetMesh& mesh, const EdgeSizing& sizing, const LongestEdgeOptions& options) {
+  const double max_edge_length = sizing.global();
   if (!(max_edge_length > 0) || !std::isfinite(max_edge_length))
     throw std::invalid_argument("longest_edge_bisection: max_edge_length must be positive and finite");
-  const double max_squared = max_edge_length * max_edge_length;
   LongestEdgeStats stats;
   for (int pass = 0; pass < options.max_passes; ++pass) {
     std::vector<Candidate> candidates;
     for (int t = 0; t < mesh.tet_slots(); ++t) {
       if (!mesh.alive(t)) continue;
       const Tet& v = mesh.tets[t];
+      // The edge most over its own bound (with one global bound: the longest edge).
       Candidate best{-1.0, {0, 0}};
+      double best_excess = 0;
       for (const auto& e : kTetEdge) {
         Candidate c{(mesh.positions[v[e[0]]] - mesh.positions[v[e[1]]]).squaredNorm(),
                     {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}};
-        if (best.squared_length < 0 || c < best) best = c;
+        const double bound = sizing.at(v[e[0]], v[e[1]]);
+        const double excess = c.squared_length / (bound * bound);
+        if (best.squared_length < 0 || excess > best_excess || (excess == best_excess && c < best)) {
+          best = c;
+          best_excess = excess;
+        }
       }
-      if (best.squared_length > max_squared) candidates.push_back(best);
+      if (best_excess > 1) candidates.push_back(best);
     }
     if (candidates.empty()) break;
     std::sort(candidates.begin(), candidates.end());

@@ -8,6 +8,7 @@
 // Deterministic: ties in length are broken by the sorted vertex ids of the edge; candidates are
 // split in (length descending, ids ascending) order.
 #include "core/mesh/tet_mesh.h"
+#include "core/ops/edge_sizing.h"
 
 namespace advol {
 
@@ -25,6 +26,9 @@ struct LongestEdgeStats {
 
 // Throws std::invalid_argument if max_edge_length is not a positive finite number.
 LongestEdgeStats longest_edge_bisection(TetMesh& mesh, double max_edge_length,
+                                        const LongestEdgeOptions& options = {});
+// The same with a length per edge: a tet's candidate is the edge longest relative to its own bound.
+LongestEdgeStats longest_edge_bisection(TetMesh& mesh, const EdgeSizing& max_edge_length,
                                         const LongestEdgeOptions& options = {});
 
 }  // namespace advol

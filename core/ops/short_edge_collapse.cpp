@@ -26,11 +26,14 @@ double mean_ratio(const TetMesh& m, const Tet& t) {
 }
 
 // The worst mean ratio a plan leaves, or -1 if it fails the length rule.
-double planned_worst(const TetMesh& m, const CollapsePlan& plan, int keep, double max_squared) {
+double planned_worst(const TetMesh& m, const CollapsePlan& plan, int keep, const EdgeSizing& max_length) {
   double worst = 1;
   for (const Tet& t : plan.new_tets) {
-    for (int u : t)
-      if (u != keep && (m.positions[u] - m.positions[keep]).squaredNorm() > max_squared) return -1;
+    for (int u : t) {
+      if (u == keep) continue;
+      const double bound = max_length.at(u, keep);
+      if ((m.positions[u] - m.positions[keep]).squaredNorm() > bound * bound) return -1;
+    }
     worst = std::min(worst, mean_ratio(m, t));
   }
   return worst;
@@ -42,14 +45,21 @@ double replaced_worst(const TetMesh& m, const CollapsePlan& plan) {
   return worst;
 }
 
-std::vector<ShortEdge> short_edges(const TetMesh& mesh, double min_squared) {
+bool is_short(const TetMesh& mesh, int a, int b, const EdgeSizing& min_length, double* squared = nullptr) {
+  const double sq = (mesh.positions[a] - mesh.positions[b]).squaredNorm();
+  if (squared) *squared = sq;
+  const double bound = min_length.at(a, b);
+  return sq < bound * bound;
+}
+
+std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_length) {
   std::vector<ShortEdge> out;
   for (int t = 0; t < mesh.tet_slots(); ++t) {
     if (!mesh.alive(t)) continue;
     const Tet& v = mesh.tets[t];
     for (const auto& e : kTetEdge) {
-      const double sq = (mesh.positions[v[e[0]]] - mesh.positions[v[e[1]]]).squaredNorm();
-      if (sq < min_squared) out.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
+      double sq;
+      if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq)) out.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
     }
   }
   std::sort(out.begin(), out.end());
@@ -62,13 +72,17 @@ std::vector<ShortEdge> short_edges(const TetMesh& mesh, double min_squared) {
 
 ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_length, double max_edge_length,
                                             const ShortEdgeCollapseOptions& o) {
+  return collapse_short_edges(mesh, EdgeSizing(min_edge_length), EdgeSizing(max_edge_length), o);
+}
+
+ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min_length,
+                                            const EdgeSizing& max_length, const ShortEdgeCollapseOptions& o) {
+  const double min_edge_length = min_length.global(), max_edge_length = max_length.global();
   if (!(min_edge_length > 0) || !(max_edge_length > min_edge_length) || !std::isfinite(max_edge_length))
     throw std::invalid_argument("collapse_short_edges: need 0 < min_edge_length < max_edge_length, finite");
-  const double min_squared = min_edge_length * min_edge_length;
-  const double max_squared = max_edge_length * max_edge_length;
   ShortEdgeCollapseStats s;
   for (int pass = 0; pass < o.max_passes; ++pass) {
-    const std::vector<ShortEdge> candidates = short_edges(mesh, min_squared);
+    const std::vector<ShortEdge> candidates = short_edges(mesh, min_length);
     if (candidates.empty()) break;
     ++s.passes;
     s.short_edges += static_cast<long long>(candidates.size());
@@ -76,7 +90,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_lengt
     for (const ShortEdge& c : candidates) {
       const int a = c.edge[0], b = c.edge[1];
       if (mesh.vertex_tet[a] == kNoTet || mesh.vertex_tet[b] == kNoTet) continue;  // removed this pass
-      if ((mesh.positions[a] - mesh.positions[b]).squaredNorm() >= min_squared) continue;
+      if (!is_short(mesh, a, b, min_length)) continue;
       const bool a_boundary = mesh.is_boundary_vertex(a), b_boundary = mesh.is_boundary_vertex(b);
       if (a_boundary && b_boundary) { ++s.skipped_boundary; continue; }
       // (keep, remove) directions that leave the boundary alone: only an interior vertex goes.
@@ -90,7 +104,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_lengt
       for (const auto& d : directions) {
         CollapsePlan plan = plan_edge_collapse(mesh, d[0], d[1]);
         if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
-        const double worst = planned_worst(mesh, plan, d[0], max_squared);
+        const double worst = planned_worst(mesh, plan, d[0], max_length);
         if (worst < 0) { too_long = true; continue; }
         if (worst < std::min(replaced_worst(mesh, plan), o.min_quality)) continue;
         if (worst > best_worst) { best_worst = worst; best = std::move(plan); }

@@ -11,6 +11,7 @@
 //
 // Deterministic: candidates sorted by (length, sorted ids).
 #include "core/mesh/tet_mesh.h"
+#include "core/ops/edge_sizing.h"
 
 namespace advol {
 
@@ -29,6 +30,10 @@ struct ShortEdgeCollapseStats {
 
 // Throws std::invalid_argument unless 0 < min_edge_length < max_edge_length, both finite.
 ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_length, double max_edge_length,
+                                            const ShortEdgeCollapseOptions& options = {});
+// The same with bounds per edge (both sizings must scale alike, e.g. from the same "size_scale").
+ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min_edge_length,
+                                            const EdgeSizing& max_edge_length,
                                             const ShortEdgeCollapseOptions& options = {});
 
 }  // namespace advol

@@ -37,6 +37,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
   c.freeze_after_stalled_iterations = adv.integer("freeze_after_stalled_iterations", c.freeze_after_stalled_iterations, 0, 100000);
   c.reactivation_factor = adv.number("reactivation_factor", c.reactivation_factor, 1.0, 100.0);
+  c.blocked_refinement_levels = adv.integer("blocked_refinement_levels", c.blocked_refinement_levels, 0, 10);
   c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
   c.smoothing_after_advance = adv.integer("smoothing_after_advance", c.smoothing_after_advance, 0, 100);
   c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
@@ -72,6 +73,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},
                    {"reactivation_factor", reactivation_factor},
+                   {"blocked_refinement_levels", blocked_refinement_levels},
                    {"smoothing_after_advance", smoothing_after_advance},
                    {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end},
                    {"final_quality_passes", final_quality_passes}}},

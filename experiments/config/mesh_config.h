@@ -23,6 +23,7 @@ struct MeshConfig {
   int max_bisections = 5;
   int freeze_after_stalled_iterations = 0;  // 0: never (thesis)
   double reactivation_factor = 1.0;         // an inactive vertex turns active again beyond this x d (1: thesis)
+  int blocked_refinement_levels = 0;        // halve l at fronts blocked by T, this many times at most (0: thesis)
   int smoothing_after_advance = 1;
   int smoothing_after_refine = 1;
   bool project_at_end = true;

@@ -134,6 +134,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
+  o.blocked_refinement_levels = config.blocked_refinement_levels;
 
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);
