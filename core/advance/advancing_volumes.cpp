@@ -196,15 +196,27 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   }
   if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();
-  // No active front left is not success if frozen vertices never reached T: say so.
+  // No active front left is not success if frozen vertices never reached T, or if M's boundary
+  // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex
+  // is then on T but the faces capping the mouth are not. Either way, say so.
   if (result.converged) {
     guard.rebuild();
-    for (int v : guard.boundary().boundary_vertices())
+    const BoundaryIndex& boundary = guard.boundary();
+    for (int v : boundary.boundary_vertices())
       if (in.queries.closest.closest(mesh.positions[v]).distance > projection_reach) ++result.left_away_from_target;
-    if (result.left_away_from_target > 0) {
+    // A chord of T strays from T by its sagitta, l^2 / 8R: under l/4 wherever T's radius of
+    // curvature R is at least l/2.
+    const double cap_distance = std::max(projection_reach, 0.25 * o.target_edge_length);
+    for (int f = 0; f < boundary.num_faces(); ++f) {
+      const Tri& tri = boundary.face(f);
+      const Vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;
+      if (in.queries.closest.closest(centroid).distance > cap_distance) ++result.faces_away_from_target;
+    }
+    if (result.left_away_from_target > 0 || result.faces_away_from_target > 0) {
       result.converged = false;
       result.stop_reason = "stalled: " + std::to_string(result.left_away_from_target) +
-                           " boundary vertices frozen away from the target";
+                           " boundary vertices frozen away from the target, " +
+                           std::to_string(result.faces_away_from_target) + " boundary faces away from it";
     }
   }
   result.seconds = since(t_start);

@@ -76,7 +76,8 @@ struct AdvanceResult {
   bool converged = false;
   // "converged", "iteration cap", "timeout", "tet cap", "stopped by observer", "stalled: ..."
   std::string stop_reason;
-  int left_away_from_target = 0;  // boundary vertices farther than the projection reach from T at the end
+  int left_away_from_target = 0;   // boundary vertices farther than the projection reach from T at the end
+  int faces_away_from_target = 0;  // boundary faces whose centroid is farther than max(reach, l/4) from T
   int iterations = 0;
   MoveStats projection_moves;
   double seconds = 0;

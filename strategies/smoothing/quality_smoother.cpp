@@ -73,9 +73,13 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       const double to_target = distance ? (*distance)[v] : 0.0;
       const double fade = options_.fairing_fade_distance > 0
                               ? std::clamp(to_target / (options_.fairing_fade_distance * h_edge), 0.0, 1.0) : 1.0;
+      Vec3 pull = mean - mesh.positions[v];
+      // Never backwards: the inward part of the pull is curvature flow, which shrinks a small front
+      // faster than short advance steps can grow it. Valleys still come forward, peaks slide sideways.
+      const Vec3 n = boundary_vertex_normal(mesh, boundary, v);
+      if (pull.dot(n) < 0) pull -= pull.dot(n) * n;
       if (fade > 0)
-        guard.move(v, mesh.positions[v] + fade * options_.front_fairing * (mean - mesh.positions[v]),
-                   TargetCheck::kNoCrossing, stats);
+        guard.move(v, mesh.positions[v] + fade * options_.front_fairing * pull, TargetCheck::kNoCrossing, stats);
     }
     const Vec3 normal = on_boundary ? boundary_vertex_normal(mesh, boundary, v) : Vec3::Zero();
     // Inactive boundary vertices keep their distance to T: back onto the offset of T through them.

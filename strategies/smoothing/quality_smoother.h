@@ -19,7 +19,8 @@ struct QualitySmootherOptions {
   int line_search_halvings = 6;
   bool smooth_boundary = true;
   // Active front vertices (vertex attribute "active" > 0) first move toward the mean of their boundary
-  // neighbours, off the current surface, which irons out wrinkles before they grow; others stay on it.
+  // neighbours, off the current surface but never backwards (the inward part of the pull is dropped),
+  // which brings wrinkle valleys forward before they deepen; others stay on it.
   // The weight fades to 0 as the vertex nears T (vertex attribute "distance_to_target" below
   // fairing_fade_distance, in units of the star's mean edge length), so fairing cannot hold the front
   // back from T.
