@@ -28,7 +28,7 @@ double worst_excess(const TetMesh& m, const EdgeSizing& sizing) {
 
 }  // namespace
 
-TEST_CASE("EdgeSizing takes the smaller scale of an edge's ends and ignores values outside (0, 1]", "[sizing]") {
+TEST_CASE("EdgeSizing takes the smaller scale of an edge's ends and ignores values not in 0 to 1", "[sizing]") {
   const std::vector<double> scale = {1.0, 0.5, 0.0, 7.0};
   const EdgeSizing s(2.0, &scale);
   CHECK(s.at_vertex(0) == 2.0);
