@@ -9,4 +9,5 @@ target_compile_definitions(advol_tests PRIVATE
   ADVOL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(advol_tests advol)
 include(Catch)
-catch_discover_tests(advol_tests PROPERTIES TIMEOUT 900)
+# --warn NoTests: a test entry whose name filter matches nothing fails instead of passing.
+catch_discover_tests(advol_tests EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 900)
