@@ -234,7 +234,7 @@ TEST_CASE("cube of 6 tets: volume 1, dihedrals {45,45,60,90,90,90}, SJ 1/sqrt(3)
   CHECK(v.ratio == Approx(1.0));
 }
 
-TEST_CASE("percentiles interpolate linearly between ranks; histogram bins and outliers", "[quality]") {
+TEST_CASE("percentiles interpolate linearly between ranks, histogram bins and outliers", "[quality]") {
   std::vector<double> values;
   for (int i = 100; i >= 0; --i) values.push_back(i);  // 0..100, in reverse
   const ScalarStats s = summarize(values, 0.0, 100.0);

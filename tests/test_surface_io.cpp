@@ -143,7 +143,7 @@ TEST_CASE("STL ASCII: corners welded into shared vertices", "[surface]") {
   CHECK(point_faces(m) == point_faces(kTet, kTetFaces));
 }
 
-TEST_CASE("STL binary: detected by size even with a 'solid' header; -0.0 welds with 0.0", "[surface]") {
+TEST_CASE("STL binary: detected by size even with a 'solid' header, -0.0 welds with 0.0", "[surface]") {
   TempDir dir;
   const std::string path = dir.file("tet.stl");
   std::vector<unsigned char> bytes;

@@ -183,7 +183,7 @@ TEST_CASE("a bad sweep exits 2 before running anything", "[sweep]") {
   CHECK(slurp(dir.file("log.txt")).find("laplacian") != std::string::npos);
 }
 
-TEST_CASE("a small real sweep runs every cell, and a re-run skips them; tables and run records", "[sweep]") {
+TEST_CASE("a small real sweep runs every cell, and a re-run skips them, tables and run records", "[sweep]") {
   test::TempDir dir;
   const std::string file = write_sweep(dir, quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("duck.obj")}));
   const std::string results = dir.file("results");
@@ -298,7 +298,7 @@ TEST_CASE("a sweep killed mid-run resumes: only the missing cells run, finished 
   for (const auto& d : cell_dirs(results)) CHECK(cell_is_done(d));
 }
 
-TEST_CASE("a cell over its time limit is stopped and recorded as timeout; a bad model fails alone", "[sweep]") {
+TEST_CASE("a cell over its time limit is stopped and recorded as timeout, a bad model fails alone", "[sweep]") {
   test::TempDir dir;
   nlohmann::json spec = quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("bad_open_sphere.obj")}, 1000);
   // The thesis's own refinement at l = 2%: minutes of work, far more than the 1 s allowed.
@@ -324,7 +324,7 @@ TEST_CASE("a cell over its time limit is stopped and recorded as timeout; a bad 
   CHECK(slurp(dir.file("log.txt")).find("1 failed, 1 timed out") != std::string::npos);
 }
 
-TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells; the sweep then has nothing left", "[sweep]") {
+TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells, the sweep then has nothing left", "[sweep]") {
   REQUIRE(std::system("command -v parallel > /dev/null 2>&1") == 0);  // scripts/install_deps.sh installs it
   test::TempDir dir;
   const std::string file = write_sweep(dir, quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("duck.obj")}));

@@ -102,7 +102,7 @@ TEST_CASE("every tet format round-trips positions bit for bit and tets exactly",
   }
 }
 
-TEST_CASE("writers drop dead tets and unused vertices; .vtu keeps attributes", "[quality]") {
+TEST_CASE("writers drop dead tets and unused vertices, .vtu keeps attributes", "[quality]") {
   TetMesh m = awkward_mesh();
   m.add_vertex(Vec3(7, 7, 7));  // used by no tet
   auto& dist = m.vertex_attributes.get_or_add("distance");
@@ -166,7 +166,7 @@ TEST_CASE("boundary and surface OBJ writers", "[quality]") {
   CHECK(again.faces == boundary.faces);
 }
 
-TEST_CASE("atomic writes: a throwing writer leaves no file; missing folders and unknown formats are InputError", "[quality]") {
+TEST_CASE("atomic writes: a throwing writer leaves no file, missing folders and unknown formats are InputError", "[quality]") {
   test::TempDir dir;
   const std::string path = dir.file("x.mesh");
   CHECK_THROWS(write_file_atomically(path, [](std::ostream& out) {
@@ -189,7 +189,7 @@ TEST_CASE("atomic writes: a throwing writer leaves no file; missing folders and 
   CHECK(std::filesystem::file_size(path) == size);
 }
 
-TEST_CASE("Gmsh 2.2 and 4.1 files written by hand; inverted tets are kept as they are", "[quality]") {
+TEST_CASE("Gmsh 2.2 and 4.1 files written by hand, inverted tets are kept as they are", "[quality]") {
   test::TempDir dir;
   // Two tets sharing face 1-2-3; the second one (5 4 2 3 in 4.1 tags) is written inverted.
   write_text(dir.file("v2.msh"),
