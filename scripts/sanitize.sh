@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# AddressSanitizer + UndefinedBehaviorSanitizer: builds advol and its tests with -DADVOL_SANITIZE=ON in
+# build-asan, runs every unit test (which run the instrumented `advol` too) and one small end-to-end
+# mesh run. Any sanitizer report fails the stage: UBSan halts on the first error, ASan checks leaks.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+build=build-asan
+export ASAN_OPTIONS=detect_leaks=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+
+# GCC's -fsanitize=undefined leaves out float-cast-overflow (a double cast to an integer it does not
+# fit, which the readers must never do), so it is asked for by name.
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADVOL_SANITIZE=ON -DADVOL_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="-fsanitize=float-cast-overflow" >/dev/null
+cmake --build "$build" -j"$jobs"
+bash scripts/run_unit_tests.sh "$build"
+
+# End to end: the bundled blob with the default config at a coarse edge length. Converged (0) or
+# stopped by a limit or a stall (3), the written mesh must be valid.
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+code=0
+"$build/advol" mesh data/blob.obj -o "$out/blob.mesh" --config configs/default.json \
+  --set target_edge_length=0.15 --quiet >"$out/log.txt" 2>&1 || code=$?
+cat "$out/log.txt"
+if [[ $code -ne 0 && $code -ne 3 ]]; then echo "sanitize: advol mesh exited $code" >&2; exit 1; fi
+"$build/advol" quality "$out/blob.mesh" --json >"$out/quality.json"
+if ! grep -q '"inverted": 0,' "$out/quality.json" || ! grep -q '"degenerate": 0,' "$out/quality.json"; then
+  echo "sanitize: the mesh has inverted or flat tets" >&2
+  exit 1
+fi
+echo "sanitize: unit tests and end-to-end run clean"
