@@ -38,6 +38,9 @@ long long JsonOptions::integer64(const std::string& key, long long fallback, lon
   const auto* v = find(key);
   if (!v) return fallback;
   if (!v->is_number_integer()) throw InputError(where(key) + ": expected an integer");
+  // An unsigned value beyond long long would wrap to a negative number in get<long long>().
+  if (v->is_number_unsigned() && (max < 0 || v->get<unsigned long long>() > static_cast<unsigned long long>(max)))
+    throw InputError(where(key) + ": " + v->dump() + " is not " + range_text(double(min), double(max)));
   const long long x = v->get<long long>();
   if (x < min || x > max) throw InputError(where(key) + ": " + std::to_string(x) + " is not " + range_text(double(min), double(max)));
   return x;

@@ -206,7 +206,7 @@ void set_context(Body& body, const std::string& element, long long record) {
 }
 
 template <class Body>
-TriMesh read_body(const std::string& path, const PlyHeader& header, Body& body) {
+TriMesh read_body(const std::string& path, const PlyHeader& header, Body& body, size_t body_bytes) {
   // Which properties hold the geometry; checked before reading so errors name the header.
   const PlyElement* vertex = nullptr;
   const PlyElement* face = nullptr;
@@ -232,8 +232,14 @@ TriMesh read_body(const std::string& path, const PlyHeader& header, Body& body) 
   TriMesh mesh;
   std::vector<int> corners;
   for (const auto& e : header.elements) {
+    // A record without properties reads nothing: skipping them all keeps a count of 10^18 from
+    // spinning for ever. Every other record takes at least one byte, which bounds the count.
+    if (e.properties.empty()) continue;
+    if (static_cast<unsigned long long>(e.count) > body_bytes)
+      throw file_error(path, "element '" + e.name + "' count " + std::to_string(e.count) +
+                                 " is more than the rest of the file can hold (truncated?)");
     const bool is_vertex = &e == vertex, is_face = &e == face;
-    if (is_vertex) mesh.vertices.reserve(static_cast<size_t>(std::min<long long>(e.count, 1 << 24)));
+    if (is_vertex) mesh.vertices.reserve(static_cast<size_t>(e.count));
     for (long long r = 0; r < e.count; ++r) {
       set_context(body, e.name, r);
       double c[3] = {0, 0, 0};
@@ -281,10 +287,10 @@ TriMesh read_ply_from_bytes(const std::string& path, const std::string& data) {
   TriMesh mesh;
   if (header.format == PlyFormat::kAscii) {
     AsciiBody body(path, body_bytes, header.body_line);
-    mesh = read_body(path, header, body);
+    mesh = read_body(path, header, body, body_bytes.size());
   } else {
     BinaryBody body(path, body_bytes, header.format == PlyFormat::kBinaryBig);
-    mesh = read_body(path, header, body);
+    mesh = read_body(path, header, body, body_bytes.size());
   }
   check_read_surface(path, mesh);
   return mesh;

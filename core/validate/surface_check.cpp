@@ -143,7 +143,7 @@ void give_verdict(SurfaceReport& r, const SurfaceCheckOptions& options) {
   reason(r.components != 1, std::to_string(r.components) + " components");
   reason(r.genus && *r.genus != 0, "genus " + (r.genus ? format_genus(*r.genus) : std::string()));
   reason(r.degenerate_faces > 0, std::to_string(r.degenerate_faces) + " degenerate faces");
-  reason(r.outward && !*r.outward, "inside-out (negative volume)");
+  reason(r.outward && !*r.outward, kInsideOutReason);
   reason(r.self_intersecting_pairs > 0, "self-intersecting (" + std::to_string(r.self_intersecting_pairs) + " pairs)");
   // Distinct referenced vertices at one position always make the surface touch itself there (or
   // make a face degenerate), which the tests above reject; on their own they are only a warning.

@@ -63,6 +63,9 @@ struct SurfaceCheckOptions {
 
 SurfaceReport check_surface(const TriMesh& mesh, const SurfaceCheckOptions& options = {});
 
+// The reason check_surface gives for a closed, oriented surface of negative volume.
+inline constexpr const char* kInsideOutReason = "inside-out (negative volume)";
+
 // Every field, with null for the undefined genus / outward.
 nlohmann::json to_json(const SurfaceReport& report);
 // Lets `nlohmann::json j = report;` work too.

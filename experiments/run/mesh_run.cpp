@@ -13,12 +13,12 @@
 #include "core/advance/advancing_volumes.h"
 #include "core/io/atomic_file.h"
 #include "core/io/input_error.h"
-#include "core/io/surface_reader.h"
 #include "core/io/tet_writers.h"
 #include "core/quality/mesh_quality.h"
 #include "core/quality/surface_distance.h"
 #include "core/validate/self_intersections.h"
-#include "core/validate/surface_check.h"
+#include "core/geometry/exact_rescale.h"
+#include "core/validate/target_surface.h"
 #include "experiments/run/iteration_metrics.h"
 #include "strategies/registry.h"
 #include "strategies/target/seed.h"
@@ -34,12 +34,6 @@ std::string stem_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
   return dot != std::string::npos && (slash == std::string::npos || dot > slash) ? path.substr(0, dot) : path;
-}
-
-std::string join(const std::vector<std::string>& parts, const std::string& sep) {
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : sep) + p;
-  return out;
 }
 
 // Writes one metrics row per iteration (flushed, so a long run can be watched) and the progress line.
@@ -98,10 +92,13 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     if (!options.quiet && options.progress) *options.progress << line << "\n" << std::flush;
   };
 
-  const TriMesh target = read_surface(paths.surface);
-  const SurfaceReport report = check_surface(target);
-  if (!report.valid) throw file_error(paths.surface, "not a valid input surface: " + join(report.reasons, "; "));
-  const double diagonal = report.bbox_diagonal;
+  // An inside-out T is reversed and a tiny or huge one is meshed at unit size (exact power of two);
+  // the run works on `target`, the summary speaks in the file's units.
+  const TargetSurface prepared = read_target_surface(paths.surface);
+  for (const auto& w : prepared.warnings)
+    if (options.progress) *options.progress << "advol mesh: warning: " << paths.surface << ": " << w << "\n";
+  const TriMesh& target = prepared.surface;
+  const double diagonal = prepared.diagonal;
   const double l = config.target_edge_length * diagonal;
   const double d = config.inactive_threshold * l;
   say("advol mesh: " + paths.surface + ": " + std::to_string(target.faces.size()) + " faces, diagonal " +
@@ -164,10 +161,14 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"seconds", std::chrono::duration<double>(Clock::now() - t0).count()},
       {"setup_seconds", setup_seconds},
       {"loop_seconds", result.seconds},
-      {"target", {{"faces", target.faces.size()}, {"diagonal", diagonal}, {"volume", target.signed_volume()}}},
-      {"target_edge_length", l},
-      {"inactive_threshold", d},
-      {"seed", {{"point", {seed.point.x(), seed.point.y(), seed.point.z()}}, {"distance", seed.distance}}},
+      {"target", {{"faces", target.faces.size()}, {"diagonal", prepared.report.bbox_diagonal},
+                  {"volume", prepared.report.signed_volume}, {"scale_exponent", prepared.scale_exponent}}},
+      {"warnings", prepared.warnings},
+      {"target_edge_length", prepared.to_file_units(l)},
+      {"inactive_threshold", prepared.to_file_units(d)},
+      {"seed", {{"point", {prepared.to_file_units(seed.point.x()), prepared.to_file_units(seed.point.y()),
+                           prepared.to_file_units(seed.point.z())}},
+                {"distance", prepared.to_file_units(seed.distance)}}},
       {"vertices", q.vertices},
       {"tets", q.tets},
       {"boundary_faces", boundary.faces.size()},
@@ -185,6 +186,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"projection_moves", {{"accepted", result.projection_moves.accepted}, {"bisected", result.projection_moves.bisected},
                             {"undone", result.projection_moves.undone}}},
   };
+  // Exact, so the checks above hold for the written coordinates too.
+  if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))
+    throw std::logic_error("the mesh cannot be scaled back to the file's units exactly");
   write_tet_mesh(result.mesh, paths.output);
   write_file_atomically(paths.config_out, [&](std::ostream& s) { s << resolved.dump(2) << "\n"; });
   write_file_atomically(paths.summary, [&](std::ostream& s) { s << summary.dump(2) << "\n"; });
