@@ -23,7 +23,7 @@ TriMesh octahedron() {
 
 }  // namespace
 
-TEST_CASE("unit_scale_exponent brings a diagonal into [1, 2)", "[bad-input]") {
+TEST_CASE("unit_scale_exponent brings a diagonal to between 1 and 2", "[bad-input]") {
   for (const double d : {1.0, 1.5, 1.9999999, 2.0, 0.5, 3.0, 1e-9, 1.7e-9, 1e30, 2.2e30, 1e300, 1e-300, 5e-324}) {
     INFO(d);
     const int k = unit_scale_exponent(d);
@@ -54,7 +54,7 @@ TEST_CASE("scale_exactly round-trips bit for bit, and refuses what would overflo
   CHECK(tiny[1].x() == 0.1);
 }
 
-TEST_CASE("an inside-out surface is reversed with a warning; other faults are left alone", "[bad-input]") {
+TEST_CASE("an inside-out surface is reversed with a warning, other faults are left alone", "[bad-input]") {
   TriMesh m = octahedron();
   for (Tri& f : m.faces) std::swap(f[1], f[2]);
   SurfaceReport r = check_surface(m);
