@@ -11,8 +11,10 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 # GCC's -fsanitize=undefined leaves out float-cast-overflow (a double cast to an integer it does not
 # fit, which the readers must never do), so it is asked for by name.
+# -O1 -g1 (line tables only) keeps the build and the instrumented tests inside CI's time budget
+# while stacks still name functions and lines.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADVOL_SANITIZE=ON -DADVOL_BUILD_BENCH=OFF \
-  -DCMAKE_CXX_FLAGS="-fsanitize=float-cast-overflow" >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="-fsanitize=float-cast-overflow" >/dev/null
 cmake --build "$build" -j"$jobs"
 bash scripts/run_unit_tests.sh "$build"
 

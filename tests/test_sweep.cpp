@@ -298,9 +298,9 @@ TEST_CASE("a sweep killed mid-run resumes: only the missing cells run, finished 
   for (const auto& d : cell_dirs(results)) CHECK(cell_is_done(d));
 }
 
-TEST_CASE("a cell over its time limit is stopped and recorded as timeout, a bad model fails alone", "[sweep]") {
+TEST_CASE("a cell over its time limit is stopped and recorded as timeout", "[sweep]") {
   test::TempDir dir;
-  nlohmann::json spec = quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("bad_open_sphere.obj")}, 1000);
+  nlohmann::json spec = quick_sweep({test::mesh_path("sphere.obj")}, 1000);
   // The thesis's own refinement at l = 2%: minutes of work, far more than the 1 s allowed.
   spec["vary"]["refinement.name"] = {"thesis_red"};
   spec["timeout_seconds"] = 1;
@@ -311,17 +311,32 @@ TEST_CASE("a cell over its time limit is stopped and recorded as timeout, a bad 
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 20);
   const Sweep sweep = load_sweep(file);
   const std::string sphere = results + "/cells/" + sweep.cells[0].folder_name;
-  const std::string bad = results + "/cells/" + sweep.cells[1].folder_name;
   const nlohmann::json timed_out = read_run_record(sphere);
   CHECK(timed_out["status"] == "timeout");
   CHECK(timed_out["exit_code"].get<int>() > 128);  // ended by a signal
   CHECK_FALSE(cell_is_done(sphere));
+  CHECK(slurp(dir.file("log.txt")).find("1 timed out") != std::string::npos);
+}
+
+// Separate from the timeout test: with a 1 s limit a loaded machine can time out the bad model before
+// it is even read (CI did), so here the limit is generous.
+TEST_CASE("a bad model fails alone: its cell is recorded as failed, the good one still runs", "[sweep]") {
+  test::TempDir dir;
+  const std::string file =
+      write_sweep(dir, quick_sweep({test::mesh_path("sphere.obj"), test::mesh_path("bad_open_sphere.obj")}));
+  const std::string results = dir.file("results");
+  CHECK(test::run_advol("sweep " + q(file) + " -o " + q(results) + " -j 2", dir.file("log.txt")) == 3);
+  const Sweep sweep = load_sweep(file);
+  const std::string sphere = results + "/cells/" + sweep.cells[0].folder_name;
+  const std::string bad = results + "/cells/" + sweep.cells[1].folder_name;
+  CHECK(cell_is_done(sphere));
+  CHECK(read_run_record(sphere)["status"] == "not_converged");
   const nlohmann::json failed = read_run_record(bad);
   CHECK(failed["status"] == "failed");
   CHECK(failed["exit_code"] == 2);
   CHECK(slurp(bad + "/log.txt").find("not a valid input surface") != std::string::npos);
   CHECK_FALSE(cell_is_done(bad));
-  CHECK(slurp(dir.file("log.txt")).find("1 failed, 1 timed out") != std::string::npos);
+  CHECK(slurp(dir.file("log.txt")).find("1 failed") != std::string::npos);
 }
 
 TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells, the sweep then has nothing left", "[sweep]") {
