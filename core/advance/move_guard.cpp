@@ -31,6 +31,14 @@ MoveOutcome MoveGuard::move(int v, const Vec3& destination, TargetCheck check, M
 }
 
 MoveOutcome MoveGuard::move(int v, const Vec3& destination, TargetCheck check) {
+  return move_halving(v, destination, check, options_.max_bisections);
+}
+
+bool MoveGuard::place(int v, const Vec3& p, TargetCheck check) {
+  return move_halving(v, p, check, 0) == MoveOutcome::kAccepted;
+}
+
+MoveOutcome MoveGuard::move_halving(int v, const Vec3& destination, TargetCheck check, int max_bisections) {
   const Vec3 start = mesh_.positions[v];
   if (!destination.allFinite()) return MoveOutcome::kUndone;
   const auto t0 = std::chrono::steady_clock::now();
@@ -40,7 +48,7 @@ MoveOutcome MoveGuard::move(int v, const Vec3& destination, TargetCheck check) {
   } timer{check_seconds_, t0};
   const std::vector<int> star = mesh_.vertex_star(v);
   Vec3 step = destination - start;
-  for (int attempt = 0; attempt <= options_.max_bisections; ++attempt, step *= 0.5) {
+  for (int attempt = 0; attempt <= max_bisections; ++attempt, step *= 0.5) {
     const Vec3 p = start + step;
     if (p == start) break;
     if (!star_stays_positive(v, p, star)) { ++refusals_.inverted; continue; }
@@ -103,8 +111,13 @@ bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
       int a_only[3], nao = 0, b_only[3], nbo = 0;
       for (int x : a) (std::find(b.begin(), b.end(), x) != b.end() ? shared[na++] : a_only[nao++]) = x;
       for (int y : b) if (std::find(a.begin(), a.end(), y) == a.end()) b_only[nbo++] = y;
-      if (na == 0)
+      if (na == 0) {
+        // The grid cell matched, the boxes need not: disjoint closed boxes cannot hold touching triangles.
+        Box3 b_box;
+        for (int y : b) b_box.extend(pos(y));
+        if (!box.overlaps(b_box)) return true;
         return !triangles_intersect(pos(a[0]), pos(a[1]), pos(a[2]), pos(b[0]), pos(b[1]), pos(b[2]));
+      }
       if (na == 1)
         return !triangles_sharing_vertex_intersect(pos(shared[0]), pos(a_only[0]), pos(a_only[1]),
                                                    pos(b_only[0]), pos(b_only[1]));

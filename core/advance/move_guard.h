@@ -36,6 +36,10 @@ class MoveGuard {
   // Applies move() and records its outcome in `stats`.
   MoveOutcome move(int v, const Vec3& destination, TargetCheck check, MoveStats& stats);
 
+  // Moves v to exactly p if p is valid (no bisection); returns whether it did. For callers that pick
+  // their own fallback positions (the smoother halves along a surface, not along the segment).
+  bool place(int v, const Vec3& p, TargetCheck check);
+
   // Would v be valid at p? Does not change the mesh.
   bool position_is_valid(int v, const Vec3& p, TargetCheck check) const;
 
@@ -55,6 +59,7 @@ class MoveGuard {
   double check_seconds() const { return check_seconds_; }
 
  private:
+  MoveOutcome move_halving(int v, const Vec3& destination, TargetCheck check, int max_bisections);
   bool star_stays_positive(int v, const Vec3& p, const std::vector<int>& star) const;
   bool umbrella_avoids_target(int v, const Vec3& p) const;
   bool umbrella_avoids_boundary(int v, const Vec3& p) const;

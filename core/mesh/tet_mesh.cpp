@@ -156,17 +156,32 @@ std::vector<BoundaryFace> TetMesh::boundary_faces() const {
 }
 
 std::vector<int> TetMesh::vertex_star(int v) const {
+  // Membership of the growing star by stamp: the hottest query of the refinement and smoothing loops,
+  // where a linear search of the star per neighbour cost a fifth of a run. One stamp array per thread
+  // (sized to the largest mesh seen), so concurrent queries on one mesh are safe.
+  thread_local std::vector<unsigned> seen;
+  thread_local unsigned stamp = 0;
   std::vector<int> star;
   const int start = vertex_tet[v];
   if (start == kNoTet) return star;
+  if (seen.size() < tets.size()) seen.resize(tets.size() + tets.size() / 2, 0);
+  if (++stamp == 0) {  // wrapped: old stamps could collide
+    std::fill(seen.begin(), seen.end(), 0);
+    stamp = 1;
+  }
+  star.reserve(32);
   star.push_back(start);
+  seen[start] = stamp;
   for (size_t k = 0; k < star.size(); ++k) {
     const int t = star[k];
     const int li = local_index(t, v);
     for (int i = 0; i < 4; ++i) {
       if (i == li) continue;  // the face opposite v does not contain v
       const int n = neighbours[t][i];
-      if (n != kNoTet && std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
+      if (n != kNoTet && seen[n] != stamp) {
+        seen[n] = stamp;
+        star.push_back(n);
+      }
     }
   }
   return star;

@@ -94,30 +94,25 @@ bool link_condition(const TetMesh& mesh, int a, int b, const std::vector<int>& s
   return intersection(la.vertices, lb.vertices) == edge_link_vertices;
 }
 
-}  // namespace
-
-bool collapse_keeps_manifold(const TetMesh& mesh, int keep, int remove) {
-  if (!valid_vertex(mesh, keep) || !valid_vertex(mesh, remove) || keep == remove) return false;
-  const std::vector<int> shell = mesh.edge_shell(keep, remove);
-  if (shell.empty()) return false;
-  return link_condition(mesh, keep, remove, mesh.vertex_star(keep), mesh.vertex_star(remove), shell);
+// The tets of star(remove) that also hold `keep`: the shell, without walking keep's star.
+std::vector<int> shell_in(const TetMesh& mesh, const std::vector<int>& star_remove, int keep) {
+  std::vector<int> shell;
+  for (int t : star_remove)
+    if (mesh.local_index(t, keep) >= 0) shell.push_back(t);
+  return shell;
 }
 
-CollapsePlan plan_edge_collapse(const TetMesh& mesh, int keep, int remove) {
+// Every check of a plan but orientation, in order of cost; the link condition only if asked.
+CollapsePlan plan_topology(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link) {
   CollapsePlan plan;
-  if (!valid_vertex(mesh, keep) || !valid_vertex(mesh, remove) || keep == remove) {
-    plan.refusal = OpRefusal::kBadInput;
-    return plan;
-  }
-  const std::vector<int> shell = mesh.edge_shell(keep, remove);
+  plan.old_tets = mesh.vertex_star(remove);
+  const std::vector<int> shell = shell_in(mesh, plan.old_tets, keep);
   if (shell.empty()) {
     plan.refusal = OpRefusal::kNoSuchElement;
     return plan;
   }
-  const std::vector<int> star_remove = mesh.vertex_star(remove);
-  const bool remove_on_boundary = mesh.is_boundary_vertex(remove);
-  if ((remove_on_boundary && !mesh.is_boundary_vertex(keep)) ||
-      !link_condition(mesh, keep, remove, mesh.vertex_star(keep), star_remove, shell)) {
+  if ((ends.remove_on_boundary && !ends.keep_on_boundary) ||
+      (check_link && !link_condition(mesh, keep, remove, mesh.vertex_star(keep), plan.old_tets, shell))) {
     plan.refusal = OpRefusal::kWrongConfiguration;
     return plan;
   }
@@ -128,16 +123,46 @@ CollapsePlan plan_edge_collapse(const TetMesh& mesh, int keep, int remove) {
       plan.refusal = OpRefusal::kWrongConfiguration;
       return plan;
     }
-  plan.old_tets = star_remove;
-  for (size_t k = 0; k < star_remove.size(); ++k) {
-    Tet t = mesh.tets[star_remove[k]];
+  for (size_t k = 0; k < plan.old_tets.size(); ++k) {
+    Tet t = mesh.tets[plan.old_tets[k]];
     if (std::find(t.begin(), t.end(), keep) != t.end()) continue;  // in the shell: vanishes
     for (int& u : t) if (u == remove) u = keep;
     plan.new_tets.push_back(t);
     plan.parent.push_back(static_cast<int>(k));
   }
-  if (!all_positive(mesh, plan.new_tets)) plan.refusal = OpRefusal::kWouldInvert;
   return plan;
+}
+
+CollapsePlan plan_collapse(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link) {
+  CollapsePlan plan;
+  if (!valid_vertex(mesh, keep) || !valid_vertex(mesh, remove) || keep == remove) {
+    plan.refusal = OpRefusal::kBadInput;
+    return plan;
+  }
+  plan = plan_topology(mesh, keep, remove, ends, check_link);
+  if (plan.feasible() && !all_positive(mesh, plan.new_tets)) plan.refusal = OpRefusal::kWouldInvert;
+  return plan;
+}
+
+}  // namespace
+
+bool collapse_keeps_manifold(const TetMesh& mesh, int keep, int remove) {
+  if (!valid_vertex(mesh, keep) || !valid_vertex(mesh, remove) || keep == remove) return false;
+  const std::vector<int> star_remove = mesh.vertex_star(remove);
+  const std::vector<int> shell = shell_in(mesh, star_remove, keep);
+  if (shell.empty()) return false;
+  return link_condition(mesh, keep, remove, mesh.vertex_star(keep), star_remove, shell);
+}
+
+CollapsePlan plan_edge_collapse(const TetMesh& mesh, int keep, int remove) {
+  const bool valid = valid_vertex(mesh, keep) && valid_vertex(mesh, remove) && keep != remove;
+  const CollapseEnds ends =
+      valid ? CollapseEnds{mesh.is_boundary_vertex(keep), mesh.is_boundary_vertex(remove)} : CollapseEnds{};
+  return plan_collapse(mesh, keep, remove, ends, true);
+}
+
+CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends) {
+  return plan_collapse(mesh, keep, remove, ends, false);
 }
 
 OpResult apply_edge_collapse(TetMesh& mesh, const CollapsePlan& plan) {

@@ -36,6 +36,17 @@ struct CollapsePlan {
 };
 
 CollapsePlan plan_edge_collapse(const TetMesh& mesh, int keep, int remove);
+
+// Whether the two ends lie on M's boundary, for callers that know it already (a pass over many edges
+// computes it once per vertex).
+struct CollapseEnds {
+  bool keep_on_boundary = false;
+  bool remove_on_boundary = false;
+};
+// plan_edge_collapse without the link condition, its costly part: for callers that rank many
+// candidates by geometry and then test only the winner with collapse_keeps_manifold. A plan from here
+// must not be applied before that test passes.
+CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends);
 // Applies a feasible plan made for this mesh as it is now.
 OpResult apply_edge_collapse(TetMesh& mesh, const CollapsePlan& plan);
 // plan + apply.

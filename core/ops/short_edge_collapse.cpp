@@ -87,31 +87,47 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
     ++s.passes;
     s.short_edges += static_cast<long long>(candidates.size());
     const long long before = s.collapses;
+    // Only interior vertices are removed, so the boundary's vertex set holds for the whole pass.
+    std::vector<char> on_boundary(mesh.num_vertices(), 0);
+    for (const auto& f : mesh.boundary_faces())
+      for (int u : mesh.face_vertices(f.tet, f.local)) on_boundary[u] = 1;
     for (const ShortEdge& c : candidates) {
       const int a = c.edge[0], b = c.edge[1];
       if (mesh.vertex_tet[a] == kNoTet || mesh.vertex_tet[b] == kNoTet) continue;  // removed this pass
       if (!is_short(mesh, a, b, min_length)) continue;
-      const bool a_boundary = mesh.is_boundary_vertex(a), b_boundary = mesh.is_boundary_vertex(b);
+      const bool a_boundary = on_boundary[a], b_boundary = on_boundary[b];
       if (a_boundary && b_boundary) { ++s.skipped_boundary; continue; }
       // (keep, remove) directions that leave the boundary alone: only an interior vertex goes.
       std::vector<std::array<int, 2>> directions;
       if (!b_boundary) directions.push_back({a, b});
       if (!a_boundary) directions.push_back({b, a});
-      CollapsePlan best;
-      double best_worst = -2;
+      // Geometry first (cheap), then the link condition (costly) for the best plan only.
+      struct Ranked { double worst; std::array<int, 2> direction; CollapsePlan plan; };
+      std::vector<Ranked> acceptable;
       OpRefusal last_refusal = OpRefusal::kNone;
       bool too_long = false;
       for (const auto& d : directions) {
-        CollapsePlan plan = plan_edge_collapse(mesh, d[0], d[1]);
+        CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0});
         if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
         const double worst = planned_worst(mesh, plan, d[0], max_length);
         if (worst < 0) { too_long = true; continue; }
         if (worst < std::min(replaced_worst(mesh, plan), o.min_quality)) continue;
-        if (worst > best_worst) { best_worst = worst; best = std::move(plan); }
+        acceptable.push_back({worst, d, std::move(plan)});
       }
-      if (best_worst > -2) {
-        apply_edge_collapse(mesh, best);
+      // Best first; on a tie the first direction, as before the split into two phases.
+      std::stable_sort(acceptable.begin(), acceptable.end(),
+                       [](const Ranked& x, const Ranked& y) { return x.worst > y.worst; });
+      bool applied = false;
+      for (const Ranked& r : acceptable) {
+        if (!collapse_keeps_manifold(mesh, r.direction[0], r.direction[1])) continue;
+        apply_edge_collapse(mesh, r.plan);
         ++s.collapses;
+        applied = true;
+        break;
+      }
+      if (applied) continue;
+      if (!acceptable.empty()) {
+        ++s.refused_topology;
       } else if (too_long) {
         ++s.refused_length;
       } else if (last_refusal == OpRefusal::kWouldInvert) {

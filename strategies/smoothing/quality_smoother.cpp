@@ -32,7 +32,9 @@ double star_energy(const TetMesh& mesh, const std::vector<int>& star, int v, con
     for (int i = 0; i < 4; ++i) q[i] = tet[i] == v ? &p : &mesh.positions[tet[i]];
     const double r = tet_mean_ratio(*q[0], *q[1], *q[2], *q[3]);
     if (!(r > 0)) return std::numeric_limits<double>::infinity();
-    e += std::pow(1.0 / r, exponent);
+    // The default exponent 2 without pow: the energy is evaluated for every trial step of every vertex.
+    const double inverse = 1.0 / r;
+    e += exponent == 2.0 ? inverse * inverse : std::pow(inverse, exponent);
   }
   return e;
 }
@@ -118,8 +120,10 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
         if (keep_offset) {
           // The guard's own bisection would cut straight from x toward cand, off the offset surface
           // (toward T wherever T is concave); here a refused step is halved along the surface instead.
-          if (!guard.position_is_valid(v, cand, TargetCheck::kNoCrossing)) continue;
-          moved = guard.move(v, cand, TargetCheck::kNoCrossing, stats) == MoveOutcome::kAccepted;
+          if (cand == x) break;
+          if (!guard.place(v, cand, TargetCheck::kNoCrossing)) continue;
+          ++stats.accepted;
+          moved = true;
           break;
         }
         const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
