@@ -39,6 +39,37 @@ double star_energy(const TetMesh& mesh, const std::vector<int>& star, int v, con
   return e;
 }
 
+Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int v, double exponent) {
+  // Per tet, E = r^-p with mean ratio r = 12 (9 V^2)^(1/3) / S (S: sum of squared edge lengths), so
+  // dE/dx = -p E (2/3 dV/V - dS/S): one pass over the star instead of six for central differences.
+  Vec3 g = Vec3::Zero();
+  const Vec3& x = mesh.positions[v];
+  for (int t : star) {
+    const Tet& tet = mesh.tets[t];
+    const Vec3* q[4];
+    int iv = 0;
+    for (int i = 0; i < 4; ++i) {
+      q[i] = &mesh.positions[tet[i]];
+      if (tet[i] == v) iv = i;
+    }
+    const Vec3 e1 = *q[1] - *q[0], e2 = *q[2] - *q[0], e3 = *q[3] - *q[0];
+    const double v6 = e1.dot(e2.cross(e3));  // six times the signed volume
+    // d(v6)/dq_i; the gradient at q0 is minus the sum of the other three.
+    const Vec3 dv[4] = {-(e2.cross(e3) + e3.cross(e1) + e1.cross(e2)), e2.cross(e3), e3.cross(e1), e1.cross(e2)};
+    double s = 0;
+    Vec3 ds = Vec3::Zero();
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) s += (*q[a] - *q[b]).squaredNorm();
+    for (int j = 0; j < 4; ++j)
+      if (j != iv) ds += 2.0 * (x - *q[j]);
+    const double r = tet_mean_ratio(*q[0], *q[1], *q[2], *q[3]);
+    if (!(r > 0) || !(v6 != 0) || !(s > 0)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    const double e = std::pow(r, -exponent);
+    g += -exponent * e * ((2.0 / 3.0) * dv[iv] / v6 - ds / s);
+  }
+  return g;
+}
+
 namespace {
 
 double mean_edge_length(const TetMesh& mesh, const std::vector<int>& star, int v) {
@@ -97,15 +128,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       const Vec3 x = mesh.positions[v];
       const double e0 = star_energy(mesh, star, v, x, p_exp);
       if (!std::isfinite(e0)) break;
-      // Central-difference gradient (the star is small; an analytic gradient would save little).
-      const double h = 1e-4 * h_edge;
-      Vec3 g;
-      for (int a = 0; a < 3; ++a) {
-        Vec3 xp = x, xm = x;
-        xp[a] += h;
-        xm[a] -= h;
-        g[a] = (star_energy(mesh, star, v, xp, p_exp) - star_energy(mesh, star, v, xm, p_exp)) / (2 * h);
-      }
+      const Vec3 g = star_energy_gradient(mesh, star, v, p_exp);
       if (!g.allFinite()) break;
       Vec3 dir = -g;
       if (on_boundary) dir -= dir.dot(normal) * normal;  // stay in the tangent plane

@@ -1,0 +1,64 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "core/advance/move_guard.h"
+#include "core/quality/tet_quality.h"
+#include "mesh_builders.h"
+#include "mesh_checks.h"
+#include "strategies/smoothing/quality_smoother.h"
+
+using namespace advol;
+
+namespace {
+
+double worst_mean_ratio(const TetMesh& m) {
+  double worst = 1;
+  for (int t = 0; t < m.tet_slots(); ++t)
+    if (m.alive(t)) {
+      const Tet& q = m.tets[t];
+      worst = std::min(worst, tet_mean_ratio(m.positions[q[0]], m.positions[q[1]], m.positions[q[2]], m.positions[q[3]]));
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("quality smoother: the analytic energy gradient matches central differences", "[smoothing]") {
+  TetMesh m = test::octahedron_ball();
+  m.positions[0] = Vec3(0.31, -0.17, 0.22);  // the centre, off centre
+  const std::vector<int> star = m.vertex_star(0);
+  for (double exponent : {1.0, 2.0, 3.5}) {
+    INFO("exponent " << exponent);
+    const Vec3 g = star_energy_gradient(m, star, 0, exponent);
+    const double h = 1e-6;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 xp = m.positions[0], xm = m.positions[0];
+      xp[a] += h;
+      xm[a] -= h;
+      const double fd = (star_energy(m, star, 0, xp, exponent) - star_energy(m, star, 0, xm, exponent)) / (2 * h);
+      CHECK(g[a] == Approx(fd).epsilon(1e-5));
+    }
+  }
+  // At the centre of the regular octahedron the energy is stationary.
+  m.positions[0] = Vec3::Zero();
+  CHECK(star_energy_gradient(m, star, 0, 2.0).norm() < 1e-12);
+}
+
+TEST_CASE("quality smoother: a displaced interior vertex moves back, the worst tet improves, no tet inverts", "[smoothing]") {
+  TetMesh m = test::octahedron_ball();
+  m.positions[0] = Vec3(0.55, 0.2, -0.1);
+  const double before = worst_mean_ratio(m), volume = m.total_volume();
+  const TriMesh target = m.boundary_surface();
+  const AabbTree tree(face_boxes(target));
+  MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
+  QualitySmootherOptions o;
+  o.smooth_boundary = false;
+  o.steps_per_vertex = 20;
+  QualitySmoother smoother(o);
+  const MoveStats stats = smoother.smooth(m, guard);
+  CHECK(stats.accepted + stats.bisected > 0);
+  CHECK(worst_mean_ratio(m) > before + 0.2);
+  CHECK(m.positions[0].norm() < 0.2);
+  test::require_valid(m, volume);  // an interior move keeps the region
+}
