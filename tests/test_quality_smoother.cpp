@@ -62,3 +62,19 @@ TEST_CASE("quality smoother: a displaced interior vertex moves back, the worst t
   CHECK(m.positions[0].norm() < 0.2);
   test::require_valid(m, volume);  // an interior move keeps the region
 }
+
+TEST_CASE("quality smoother: skip_above leaves vertices whose stars are already good enough", "[smoothing]") {
+  for (double skip_above : {0.0, 1.0}) {
+    TetMesh m = test::octahedron_ball();
+    const Vec3 displaced(0.55, 0.2, -0.1);
+    m.positions[0] = displaced;
+    const TriMesh target = m.boundary_surface();
+    const AabbTree tree(face_boxes(target));
+    MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
+    QualitySmootherOptions o;
+    o.smooth_boundary = false;
+    o.skip_above = skip_above;  // 0: every star counts as good; 1: none does
+    QualitySmoother(o).smooth(m, guard);
+    CHECK((m.positions[0] == displaced) == (skip_above == 0.0));
+  }
+}

@@ -21,6 +21,7 @@ QualitySmootherOptions QualitySmootherOptions::read(JsonOptions& in) {
   o.smooth_boundary = in.boolean("smooth_boundary", o.smooth_boundary);
   o.front_fairing = in.number("front_fairing", o.front_fairing, 0.0, 1.0);
   o.fairing_fade_distance = in.number("fairing_fade_distance", o.fairing_fade_distance, 0.0, 100.0);
+  o.skip_above = in.number("skip_above", o.skip_above, 0.0, 1.0);
   return o;
 }
 
@@ -72,6 +73,15 @@ Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int
 
 namespace {
 
+bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double threshold) {
+  for (int t : star) {
+    const Tet& q = mesh.tets[t];
+    if (tet_mean_ratio(mesh.positions[q[0]], mesh.positions[q[1]], mesh.positions[q[2]], mesh.positions[q[3]]) < threshold)
+      return false;
+  }
+  return true;
+}
+
 double mean_edge_length(const TetMesh& mesh, const std::vector<int>& star, int v) {
   double sum = 0;
   int n = 0;
@@ -98,6 +108,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     const double h_edge = mean_edge_length(mesh, star, v);
     if (!(h_edge > 0)) continue;
     const bool on_front = on_boundary && active && (*active)[v] > 0;
+    if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
     if (on_front && options_.front_fairing > 0) {
       const std::vector<int> ring = boundary.boundary_neighbours(v);
       Vec3 mean = Vec3::Zero();
