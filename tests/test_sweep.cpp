@@ -402,7 +402,10 @@ TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoo
   for (const auto& s : known_strategies())
     if (s.family == "smoother") registered.insert(s.name);
   CHECK(listed == registered);  // a new smoother must be added to the sweep
-  CHECK(smoothers.cells.size() == 14 * registered.size());
+  std::set<std::string> refinements;
+  for (const auto& c : smoothers.cells) refinements.insert(c.config["refinement"]["name"].get<std::string>());
+  CHECK(refinements == std::set<std::string>{"longest_edge", "split_collapse"});
+  CHECK(smoothers.cells.size() == 14 * registered.size() * refinements.size());
 }
 
 TEST_CASE("advol report draws curves, histograms and cut-aways from a finished sweep", "[report]") {
