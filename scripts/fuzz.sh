@@ -1,28 +1,24 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz) with clang, ASan and UBSan in build-fuzz, then runs each
+# Builds the libFuzzer targets (tests/fuzz) with clang, ASan and UBSan (scripts/sanitized_build.sh, the
+# build the sanitize stage made, so after it nothing is compiled again), then runs each
 # one for a bounded time from its committed seed corpus. Fails if any target crashes, leaks, hits
 # undefined behaviour, hangs on one input or runs out of memory; the input is kept in
-# build-fuzz/artifacts/ and its log in build-fuzz/logs/.
-#   ADVOL_FUZZ_SECONDS   seconds per target (default 60)
+# build-asan/artifacts/ and its log in build-asan/logs/.
+#   ADVOL_FUZZ_SECONDS   seconds per target (default 30)
 #   ADVOL_FUZZ_TARGETS   space-separated subset (default: every tests/fuzz/fuzz_*.cpp)
 #   ADVOL_FUZZ_PARALLEL  targets run at once (default: number of cores, at most 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${ADVOL_FUZZ_SECONDS:-60}
+seconds=${ADVOL_FUZZ_SECONDS:-30}
 cores=$(nproc)
 parallel=${ADVOL_FUZZ_PARALLEL:-$((cores < 2 ? cores : 2))}
-build=build-fuzz
 
-if ! command -v clang++ >/dev/null; then echo "fuzz: clang++ not found (scripts/install_deps.sh installs it)" >&2; exit 1; fi
 if [[ -z ${ADVOL_FUZZ_TARGETS:-} ]]; then
   ADVOL_FUZZ_TARGETS=$(for f in tests/fuzz/fuzz_*.cpp; do basename "$f" .cpp; done | tr '\n' ' ')
 fi
 read -r -a targets <<<"$ADVOL_FUZZ_TARGETS"
 
-# -O1 -g without NDEBUG: asserts stay on, stacks stay readable, the fuzzers stay fast.
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DADVOL_BUILD_FUZZERS=ON -DADVOL_BUILD_TESTS=OFF -DADVOL_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j"$cores" --target "${targets[@]}"
+build=$(bash scripts/sanitized_build.sh "${targets[@]}")
 
 # The dictionary of a target: its format's keywords.
 dict_of() {

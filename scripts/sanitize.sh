@@ -1,21 +1,15 @@
 #!/usr/bin/env bash
-# AddressSanitizer + UndefinedBehaviorSanitizer: builds advol and its tests with -DADVOL_SANITIZE=ON in
-# build-asan, runs every unit test (which run the instrumented `advol` too) and one small end-to-end
-# mesh run. Any sanitizer report fails the stage: UBSan halts on the first error, ASan checks leaks.
+# AddressSanitizer + UndefinedBehaviorSanitizer: builds advol and its tests instrumented
+# (scripts/sanitized_build.sh, shared with the fuzz stage), runs every unit test (which run the
+# instrumented `advol` too) and one small end-to-end mesh run. Any sanitizer report fails the stage: UBSan halts on the first error, ASan checks leaks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-jobs=$(nproc)
-build=build-asan
 export ASAN_OPTIONS=detect_leaks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-# GCC's -fsanitize=undefined leaves out float-cast-overflow (a double cast to an integer it does not
-# fit, which the readers must never do), so it is asked for by name.
-# -O1 -g1 (line tables only) keeps the build and the instrumented tests inside CI's time budget
-# while stacks still name functions and lines.
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DADVOL_SANITIZE=ON -DADVOL_BUILD_BENCH=OFF \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="-fsanitize=float-cast-overflow" >/dev/null
-cmake --build "$build" -j"$jobs"
+# clang's -fsanitize=undefined includes float-cast-overflow (a double cast to an integer it does not
+# fit, which the readers must never do); gcc's leaves it out.
+build=$(bash scripts/sanitized_build.sh)
 bash scripts/run_unit_tests.sh "$build"
 
 # End to end: the bundled blob with the default config at a coarse edge length. Converged (0) or

@@ -319,6 +319,16 @@ TEST_CASE("Hausdorff distance between an icosphere and the same scaled by 1.01 i
   CHECK(surface_distance(inner, outer, coarse).area_per_sample == Approx(0.25));
 }
 
+TEST_CASE("surface distance from a speck of a mesh to a full surface is measured, not refused", "[quality]") {
+  // A smoother can shrink a one-tet start to a speck; its distance to T is then about T's radius.
+  const TriMesh target = icosphere(3, 1.0);
+  TriMesh speck = icosphere(0, 1e-7);  // 20 faces, total area ~1e-13
+  const SurfaceDistance d = surface_distance(speck, target);
+  CHECK(d.target_to_mesh.max == Approx(1.0).epsilon(1e-3));
+  CHECK(d.mesh_to_target.max == Approx(1.0).epsilon(0.01));  // T's faces lie inside the unit sphere
+  CHECK(d.target_to_mesh.samples < 1000000);
+}
+
 TEST_CASE("surface distance of a shifted cube is the shift", "[quality]") {
   const TriMesh cube = cube_six_tets().boundary_surface();
   TriMesh shifted = cube;

@@ -78,10 +78,12 @@ std::vector<Vec3> sample_surface(const TriMesh& surface, double area_per_sample)
 
 double resolve_area_per_sample(const TriMesh& mesh_boundary, const TriMesh& target, const SurfaceSampling& options) {
   if (options.spacing > 0) return options.spacing * options.spacing;
-  const TriMesh& coarser = mesh_boundary.faces.size() <= target.faces.size() ? mesh_boundary : target;
+  // The coarser surface (larger mean face area) sets the spacing. Coarser by face count instead made a
+  // mesh shrunk to a speck (a smoother collapsing a one-tet start) ask for billions of samples on T.
+  auto mean_face_area = [](const TriMesh& m) { return total_area(m) / static_cast<double>(m.faces.size()); };
   const double per_face = std::max(1, options.samples_per_face);
-  const double area = total_area(coarser);
-  return area > 0 ? area / (per_face * static_cast<double>(coarser.faces.size())) : 1.0;
+  const double area = std::max(mean_face_area(mesh_boundary), mean_face_area(target));
+  return area > 0 ? area / per_face : 1.0;
 }
 
 std::vector<double> distances_to_surface(const std::vector<Vec3>& samples, const TriMesh& to) {

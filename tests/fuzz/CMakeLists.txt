@@ -6,7 +6,8 @@ endif()
 
 # Every library the targets reach is instrumented for coverage and checked by ASan and UBSan; UB
 # aborts (no recovery) so that libFuzzer sees it as a crash and keeps the input.
-set(ADVOL_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+# Debug info comes from the build type (scripts/sanitized_build.sh: -g1, line tables).
+set(ADVOL_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 foreach(lib advol_core advol_strategies advol_experiments)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${ADVOL_FUZZ_SANITIZERS})
 endforeach()
