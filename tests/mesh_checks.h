@@ -9,6 +9,7 @@
 
 #include "core/geometry/predicates.h"
 #include "core/mesh/tet_mesh.h"
+#include "core/quality/tet_quality.h"
 
 namespace advol::test {
 
@@ -23,6 +24,17 @@ inline void require_valid(const TetMesh& m, double volume) {
     REQUIRE(orient3d(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]) > 0);
   }
   REQUIRE(m.total_volume() == Approx(volume).epsilon(1e-12));
+}
+
+// The worst mean ratio over the live tets (1 for an empty mesh).
+inline double min_mean_ratio(const TetMesh& m) {
+  double q = 1;
+  for (int t = 0; t < m.tet_slots(); ++t)
+    if (m.alive(t)) {
+      const Tet& v = m.tets[t];
+      q = std::min(q, tet_mean_ratio(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]));
+    }
+  return q;
 }
 
 // Live tets as sorted vertex sets (all are positive, so the set says everything).

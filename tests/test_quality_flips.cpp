@@ -5,8 +5,10 @@
 #include "core/ops/quality_flips.h"
 #include "core/quality/mesh_quality.h"
 #include "mesh_builders.h"
+#include "mesh_checks.h"
 
 using namespace advol;
+using advol::test::min_mean_ratio;
 
 namespace {
 
@@ -20,16 +22,6 @@ TetMesh three_around_edge(double h) {
   test::add_positive_tet(m, {0, 1, 4, 2});
   m.rebuild_adjacency();
   return m;
-}
-
-double min_mean_ratio(const TetMesh& m) {
-  double q = 1;
-  for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t)) {
-      const Tet& v = m.tets[t];
-      q = std::min(q, tet_mean_ratio(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]));
-    }
-  return q;
 }
 
 }  // namespace

@@ -10,19 +10,6 @@
 
 using namespace advol;
 
-namespace {
-
-double worst_mean_ratio(const TetMesh& m) {
-  double worst = 1;
-  for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t)) {
-      const Tet& q = m.tets[t];
-      worst = std::min(worst, tet_mean_ratio(m.positions[q[0]], m.positions[q[1]], m.positions[q[2]], m.positions[q[3]]));
-    }
-  return worst;
-}
-
-}  // namespace
 
 TEST_CASE("quality smoother: the analytic energy gradient matches central differences", "[smoothing]") {
   TetMesh m = test::octahedron_ball();
@@ -48,7 +35,7 @@ TEST_CASE("quality smoother: the analytic energy gradient matches central differ
 TEST_CASE("quality smoother: a displaced interior vertex moves back, the worst tet improves, no tet inverts", "[smoothing]") {
   TetMesh m = test::octahedron_ball();
   m.positions[0] = Vec3(0.55, 0.2, -0.1);
-  const double before = worst_mean_ratio(m), volume = m.total_volume();
+  const double before = test::min_mean_ratio(m), volume = m.total_volume();
   const TriMesh target = m.boundary_surface();
   const AabbTree tree(face_boxes(target));
   MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
@@ -58,7 +45,7 @@ TEST_CASE("quality smoother: a displaced interior vertex moves back, the worst t
   QualitySmoother smoother(o);
   const MoveStats stats = smoother.smooth(m, guard);
   CHECK(stats.accepted + stats.bisected > 0);
-  CHECK(worst_mean_ratio(m) > before + 0.2);
+  CHECK(test::min_mean_ratio(m) > before + 0.2);
   CHECK(m.positions[0].norm() < 0.2);
   test::require_valid(m, volume);  // an interior move keeps the region
 }
