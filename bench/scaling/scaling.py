@@ -7,7 +7,7 @@ model the fitted exponent of time ~ tets^k and memory ~ tets^k (least squares in
 speed-up from 1 to 2 threads. Every figure comes from one run on one machine: quote ratios, not seconds.
 
   /usr/bin/python3 bench/scaling/scaling.py [--models sphere,duck,bone] [--edges 0.08,0.04,0.02]
-      [--threads 1,2] [--advol build/advol] [--work /tmp/advol-scaling] [--timeout 1800]
+      [--threads 1,2] [--advol build/advol] [--work /tmp/advol-scaling] [--timeout 1800] [--report-only]
 """
 import argparse
 import json
@@ -32,6 +32,7 @@ def parse_args(argv):
     p.add_argument("--work", default="/tmp/advol-scaling", help="run folders (outside the repository)")
     p.add_argument("--timeout", type=float, default=1800)
     p.add_argument("--out", default=HERE, help="where RESULTS.md and scaling.png go")
+    p.add_argument("--report-only", action="store_true", help="rewrite RESULTS.md and scaling.png from results.json")
     return p.parse_args(argv)
 
 
@@ -90,7 +91,7 @@ def write_report(opts, records):
         k_time = fit_exponent([r["tets"] for r in one], [r.get("wall_s") for r in one])
         k_mem = fit_exponent([r["tets"] for r in one], [r.get("peak_kb") for r in one])
         speedup = None
-        for edge in sorted({r["edge"] for r in records}):
+        for edge in sorted({r["edge"] for r in records}, reverse=True):  # ends at the finest l
             t1 = [r for r in records if r["model"] == model and r["edge"] == edge and r["threads"] == 1]
             t2 = [r for r in records if r["model"] == model and r["edge"] == edge and r["threads"] == 2]
             if t1 and t2 and t1[0].get("wall_s") and t2[0].get("wall_s"):
@@ -138,6 +139,12 @@ def plot(opts, records):
 
 def main(argv):
     opts = parse_args(argv)
+    if opts.report_only:
+        with open(os.path.join(opts.out, "results.json")) as f:
+            records = json.load(f)
+        write_report(opts, records)
+        plot(opts, records)
+        return
     if not os.path.exists(opts.advol):
         sys.exit("scaling: %s not found (build advol first: cmake --build build)" % opts.advol)
     records = []
