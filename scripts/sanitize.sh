@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer: builds advol and its tests instrumented
 # (scripts/sanitized_build.sh, shared with the fuzz stage), runs every unit test (which run the
-# instrumented `advol` too) and one small end-to-end mesh run. Any sanitizer report fails the stage: UBSan halts on the first error, ASan checks leaks.
+# instrumented `advol` too) and one small end-to-end mesh run. Any sanitizer report fails the stage:
+# UBSan halts on the first error, ASan checks leaks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export ASAN_OPTIONS=detect_leaks=1

@@ -133,9 +133,13 @@ CollapsePlan plan_topology(const TetMesh& mesh, int keep, int remove, CollapseEn
   return plan;
 }
 
+bool distinct_live_vertices(const TetMesh& mesh, int keep, int remove) {
+  return valid_vertex(mesh, keep) && valid_vertex(mesh, remove) && keep != remove;
+}
+
 CollapsePlan plan_collapse(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link) {
   CollapsePlan plan;
-  if (!valid_vertex(mesh, keep) || !valid_vertex(mesh, remove) || keep == remove) {
+  if (!distinct_live_vertices(mesh, keep, remove)) {
     plan.refusal = OpRefusal::kBadInput;
     return plan;
   }
@@ -147,17 +151,22 @@ CollapsePlan plan_collapse(const TetMesh& mesh, int keep, int remove, CollapseEn
 }  // namespace
 
 bool collapse_keeps_manifold(const TetMesh& mesh, int keep, int remove) {
-  if (!valid_vertex(mesh, keep) || !valid_vertex(mesh, remove) || keep == remove) return false;
+  if (!distinct_live_vertices(mesh, keep, remove)) return false;
   const std::vector<int> star_remove = mesh.vertex_star(remove);
   const std::vector<int> shell = shell_in(mesh, star_remove, keep);
   if (shell.empty()) return false;
   return link_condition(mesh, keep, remove, mesh.vertex_star(keep), star_remove, shell);
 }
 
+bool collapse_keeps_manifold(const TetMesh& mesh, int keep, int remove, const CollapsePlan& plan) {
+  const std::vector<int> shell = shell_in(mesh, plan.old_tets, keep);
+  return !shell.empty() && link_condition(mesh, keep, remove, mesh.vertex_star(keep), plan.old_tets, shell);
+}
+
 CollapsePlan plan_edge_collapse(const TetMesh& mesh, int keep, int remove) {
-  const bool valid = valid_vertex(mesh, keep) && valid_vertex(mesh, remove) && keep != remove;
-  const CollapseEnds ends =
-      valid ? CollapseEnds{mesh.is_boundary_vertex(keep), mesh.is_boundary_vertex(remove)} : CollapseEnds{};
+  const CollapseEnds ends = distinct_live_vertices(mesh, keep, remove)
+                                ? CollapseEnds{mesh.is_boundary_vertex(keep), mesh.is_boundary_vertex(remove)}
+                                : CollapseEnds{};
   return plan_collapse(mesh, keep, remove, ends, true);
 }
 

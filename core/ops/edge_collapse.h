@@ -44,8 +44,8 @@ struct CollapseEnds {
   bool remove_on_boundary = false;
 };
 // plan_edge_collapse without the link condition, its costly part: for callers that rank many
-// candidates by geometry and then test only the winner with collapse_keeps_manifold. A plan from here
-// must not be applied before that test passes.
+// candidates by geometry and then test only the winner with collapse_keeps_manifold(mesh, keep,
+// remove, plan). A plan from here must not be applied before that test passes.
 CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends);
 // Applies a feasible plan made for this mesh as it is now.
 OpResult apply_edge_collapse(TetMesh& mesh, const CollapsePlan& plan);
@@ -54,5 +54,7 @@ OpResult collapse_edge(TetMesh& mesh, int keep, int remove);
 
 // The link condition alone (see above), for tests and for callers that plan their own tets.
 bool collapse_keeps_manifold(const TetMesh& mesh, int keep, int remove);
+// The same for a feasible plan_edge_collapse_geometry plan of this edge, reusing its star of `remove`.
+bool collapse_keeps_manifold(const TetMesh& mesh, int keep, int remove, const CollapsePlan& plan);
 
 }  // namespace advol

@@ -117,15 +117,14 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       // Best first; on a tie the first direction, as before the split into two phases.
       std::stable_sort(acceptable.begin(), acceptable.end(),
                        [](const Ranked& x, const Ranked& y) { return x.worst > y.worst; });
-      bool applied = false;
-      for (const Ranked& r : acceptable) {
-        if (!collapse_keeps_manifold(mesh, r.direction[0], r.direction[1])) continue;
-        apply_edge_collapse(mesh, r.plan);
+      const auto winner = std::find_if(acceptable.begin(), acceptable.end(), [&](const Ranked& r) {
+        return collapse_keeps_manifold(mesh, r.direction[0], r.direction[1], r.plan);
+      });
+      if (winner != acceptable.end()) {
+        apply_edge_collapse(mesh, winner->plan);
         ++s.collapses;
-        applied = true;
-        break;
+        continue;
       }
-      if (applied) continue;
       if (!acceptable.empty()) {
         ++s.refused_topology;
       } else if (too_long) {

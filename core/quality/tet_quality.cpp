@@ -85,6 +85,10 @@ double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
   const double volume = tet_signed_volume(a, b, c, d);
   const double edges2 = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() +
                         (c - b).squaredNorm() + (d - b).squaredNorm() + (d - c).squaredNorm();
+  return tet_mean_ratio(volume, edges2);
+}
+
+double tet_mean_ratio(double volume, double edges2) {
   if (volume == 0 || !(edges2 > 0)) return 0.0;
   return sign_of(volume) * std::min(1.0, 12.0 * std::cbrt(9.0 * volume * volume) / edges2);
 }

@@ -37,6 +37,8 @@ double tet_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
 std::array<double, 6> tet_dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+// The same from a tet's signed volume and sum of squared edge lengths, for callers that have both.
+double tet_mean_ratio(double signed_volume, double squared_edges);
 
 TetQuality tet_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -63,8 +63,8 @@ Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int
       for (int b = a + 1; b < 4; ++b) s += (*q[a] - *q[b]).squaredNorm();
     for (int j = 0; j < 4; ++j)
       if (j != iv) ds += 2.0 * (x - *q[j]);
-    const double r = tet_mean_ratio(*q[0], *q[1], *q[2], *q[3]);
-    if (!(r > 0) || !(v6 != 0) || !(s > 0)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    const double r = tet_mean_ratio(v6 / 6.0, s);  // volume and edges as tet_mean_ratio computes them
+    if (!(r > 0)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     const double e = std::pow(r, -exponent);
     g += -exponent * e * ((2.0 / 3.0) * dv[iv] / v6 - ds / s);
   }
