@@ -416,6 +416,8 @@ TEST_CASE("malformed configs: exit 2 and one line naming the config or the key, 
   refused_file("huge_unsigned.json", R"({"limits": {"max_tets": 18446744073709551615}})", "limits.max_tets",
                "18446744073709551615 is not in");
   refused_file("unknown_refinement.json", R"({"refinement": {"name": "magic"}})", "refinement.name", "unknown refinement 'magic'");
+  refused_file("unknown_red_scope.json", R"({"refinement": {"name": "thesis_red", "scope": "everything"}})",
+               "refinement.scope", "active_front");
   refused_file("unknown_smoother.json", R"({"smoother": {"name": 3}})", "smoother", "");
 
   require_one_line_refusal(run_tool(dir, run + " --config " + quote(dir.file("missing.json"))), dir.file("missing.json"),

@@ -40,11 +40,12 @@ TEST_CASE("SIGINT stops advol mesh after the current iteration: valid mesh writt
           "[interrupt][mesh]") {
   test::TempDir dir;
   const std::string out = dir.file("blob.mesh"), metrics = dir.file("blob.metrics.jsonl"), log = dir.file("log.txt");
-  // The thesis pipeline at its own edge length (2% of the diagonal) grows the mesh about 4x per
-  // iteration and does not converge on the blob: with its caps lifted it runs for minutes (a Release
-  // build needs more than 30 s to its 6th iteration), far beyond the moment the signal is sent.
+  // The thesis pipeline with red refinement read literally (every tet around every long edge) grows
+  // the mesh about 4x per iteration and does not converge on the blob: with its caps lifted it runs
+  // for minutes, far beyond the moment the signal is sent.
   std::vector<std::string> args = {ADVOL_BINARY, "mesh", test::source_path("data/blob.obj"), "-o", out,
                                    "--config", test::source_path("configs/thesis.json"),
+                                   "--set", "refinement.scope=all_long_edges",
                                    "--set", "limits.timeout_seconds=0", "--set", "limits.max_tets=0",
                                    "--set", "limits.max_iterations=1000", "--quiet"};
   std::vector<char*> argv;

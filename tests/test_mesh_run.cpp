@@ -84,12 +84,32 @@ TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid
   CHECK(summary["distance_percent_of_diagonal"]["mesh_to_target_mean"].get<double>() < 3.0);
 }
 
+TEST_CASE("the thesis pipeline (configs/thesis.json) converges on the sphere", "[mesh]") {
+  // Issue 3's acceptance run is at the thesis's l = 2% (18 s in Release); l = 4% takes the same
+  // path (laplacian, thesis_red on the active front, 0.99 x distance) in a few seconds.
+  test::TempDir dir;
+  const std::string out = dir.file("sphere.mesh");
+  const int code = test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out + "' --config '" +
+                                   test::source_path("configs/thesis.json") +
+                                   "' --set target_edge_length=0.04 --set limits.timeout_seconds=600 --quiet",
+                                   dir.file("log.txt"));
+  REQUIRE(code == 0);
+  check_output_mesh(out);
+  const auto summary = read_json(dir.file("sphere.summary.json"));
+  CHECK(summary["converged"].get<bool>());
+  CHECK(summary["distance_percent_of_diagonal"]["hausdorff"].get<double>() <= 1.0);
+  const auto resolved = read_json(dir.file("sphere.config.json"));
+  CHECK(resolved["refinement"]["name"] == "thesis_red");
+  CHECK(resolved["refinement"]["scope"] == "active_front");
+  CHECK(resolved["smoother"]["name"] == "laplacian");
+}
+
 TEST_CASE("a run stopped by its iteration cap still writes a valid mesh and exits 3", "[mesh]") {
   test::TempDir dir;
   const std::string out = dir.file("sphere.vtu");
   const int code = test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out + "' --config '" +
                                    test::source_path("configs/thesis.json") +
-                                   "' --set target_edge_length=0.1 --set limits.max_iterations=3 --quiet",
+                                   "' --set target_edge_length=0.1 --set limits.max_iterations=1 --quiet",
                                    dir.file("log.txt"));
   CHECK(code == 3);
   check_output_mesh(out);

@@ -467,6 +467,59 @@ TEST_CASE("red refinement of part of a mesh closes the pattern in the neighbours
   }
 }
 
+// Interior edges longer than l with at least one boundary end, as sorted vertex pairs.
+std::set<std::array<int, 2>> long_interior_edges_at_boundary(const TetMesh& m, double l) {
+  std::set<std::array<int, 2>> out;
+  for (const auto& e : edge_set(m)) {
+    if (!(m.is_boundary_vertex(e[0]) || m.is_boundary_vertex(e[1]))) continue;
+    if ((m.positions[e[0]] - m.positions[e[1]]).norm() <= l) continue;
+    if (edge_ring(m, e[0], e[1]).closed) out.insert(e);
+  }
+  return out;
+}
+
+TEST_CASE("red refinement of the active front, as the thesis's code does it", "[ops]") {
+  TetMesh m = tet_ball(1);
+  const double volume = m.total_volume();
+  RedRefineOptions front;
+  front.scope = RedScope::kActiveFront;
+  SECTION("one active vertex: only the boundary tets under its faces are refined red") {
+    const int apex = [&] {
+      for (int v = 0; v < m.num_vertices(); ++v) if (m.is_boundary_vertex(v)) return v;
+      return -1;
+    }();
+    REQUIRE(apex >= 0);
+    std::vector<double>& active = m.vertex_attributes.get_or_add("active", 0.0);
+    active[apex] = 1.0;
+    std::set<int> under_apex_faces;
+    for (const BoundaryFace& f : m.boundary_faces()) {
+      const auto tri = m.face_vertices(f.tet, f.local);
+      if (std::find(tri.begin(), tri.end(), apex) != tri.end()) under_apex_faces.insert(f.tet);
+    }
+    const int boundary_faces_before = static_cast<int>(m.boundary_faces().size());
+    const double l = 0.5 * max_edge_length(m);  // every boundary edge at the apex is long
+    const RedRefineStats s = red_refine_long_edges(m, l, front);
+    CHECK(s.refined_tets == static_cast<long long>(under_apex_faces.size()));
+    CHECK(s.long_edges > 0);
+    require_valid(m, volume);
+    // Each face at the apex is cut in 4; the faces across their outer edges in 2; the rest untouched.
+    const int boundary_faces_after = static_cast<int>(m.boundary_faces().size());
+    CHECK(boundary_faces_after > boundary_faces_before);
+    CHECK(boundary_faces_after < 4 * boundary_faces_before);
+  }
+  SECTION("no active vertex: no red refinement, every long interior edge at the boundary split once") {
+    const double l = 0.6 * max_edge_length(m);
+    const auto expected = long_interior_edges_at_boundary(m, l);
+    REQUIRE(!expected.empty());
+    const int boundary_faces_before = static_cast<int>(m.boundary_faces().size());
+    const RedRefineStats s = red_refine_long_edges(m, l, front);
+    CHECK(s.refined_tets == 0);
+    CHECK(s.interior_splits == static_cast<long long>(expected.size()));
+    CHECK(static_cast<int>(m.boundary_faces().size()) == boundary_faces_before);  // the boundary is untouched
+    require_valid(m, volume);
+  }
+}
+
 TEST_CASE("red refinement of the cube until every edge is at most 1/8", "[ops]") {
   TetMesh m = cube_six_tets();
   const double l = 0.125;

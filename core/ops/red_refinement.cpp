@@ -48,14 +48,30 @@ class RedPass {
   bool find_refined_tets(double max_squared) {
     std::vector<Edge> long_edges;
     std::vector<int> others;  // live tets with no long edge
+    const std::vector<double>* active = mesh_.vertex_attributes.find("active");
+    const auto is_active = [&](int v) { return active && (*active)[v] > 0; };
     for (int t = 0; t < mesh_.tet_slots(); ++t) {
       if (!mesh_.alive(t)) continue;
       const Tet& v = mesh_.tets[t];
       bool refined = false;
-      for (const auto& e : kTetEdge) {
-        if (squared_length(mesh_, v[e[0]], v[e[1]]) > max_squared) {
-          long_edges.push_back(edge_key(v[e[0]], v[e[1]]));
-          refined = true;
+      if (options_.scope == RedScope::kAllLongEdges) {
+        for (const auto& e : kTetEdge) {
+          if (squared_length(mesh_, v[e[0]], v[e[1]]) > max_squared) {
+            long_edges.push_back(edge_key(v[e[0]], v[e[1]]));
+            refined = true;
+          }
+        }
+      } else {
+        // The edges of this tet's boundary faces: long, with an active end.
+        for (int f = 0; f < 4; ++f) {
+          if (!mesh_.is_boundary_face(t, f)) continue;
+          for (int k = 0; k < 3; ++k) {
+            const int a = v[kTetFace[f][k]], b = v[kTetFace[f][(k + 1) % 3]];
+            if ((is_active(a) || is_active(b)) && squared_length(mesh_, a, b) > max_squared) {
+              long_edges.push_back(edge_key(a, b));
+              refined = true;
+            }
+          }
         }
       }
       if (refined) corners_.push_back(v); else others.push_back(t);
@@ -247,6 +263,32 @@ class RedPass {
   std::map<Edge, int> midpoint_;   // split edge -> its new vertex
 };
 
+// kActiveFront's second step: interior edges longer than l with at least one boundary end, split
+// at their midpoints in sorted order (a split removes only its own edge, so the list stays valid).
+long long split_long_interior_edges_at_boundary(TetMesh& mesh, double max_edge_length) {
+  std::vector<char> on_boundary(mesh.num_vertices(), 0);
+  for (const BoundaryFace& f : mesh.boundary_faces())
+    for (int k = 0; k < 3; ++k) on_boundary[mesh.tets[f.tet][kTetFace[f.local][k]]] = 1;
+  const double max_squared = max_edge_length * max_edge_length;
+  std::vector<Edge> long_edges;
+  for (int t = 0; t < mesh.tet_slots(); ++t) {
+    if (!mesh.alive(t)) continue;
+    const Tet& v = mesh.tets[t];
+    for (const auto& e : kTetEdge)
+      if ((on_boundary[v[e[0]]] || on_boundary[v[e[1]]]) && squared_length(mesh, v[e[0]], v[e[1]]) > max_squared)
+        long_edges.push_back(edge_key(v[e[0]], v[e[1]]));
+  }
+  std::sort(long_edges.begin(), long_edges.end());
+  long_edges.erase(std::unique(long_edges.begin(), long_edges.end()), long_edges.end());
+  long long splits = 0;
+  for (const Edge& e : long_edges) {
+    const EdgeRing ring = edge_ring(mesh, e[0], e[1]);
+    if (!ring.ok || !ring.closed) continue;  // a boundary edge: the red pass's business
+    if (split_edge(mesh, e[0], e[1])) ++splits;
+  }
+  return splits;
+}
+
 }  // namespace
 
 RedRefineStats red_refine_long_edges(TetMesh& mesh, double max_edge_length, const RedRefineOptions& options) {
@@ -258,7 +300,12 @@ RedRefineStats red_refine_long_edges(TetMesh& mesh, double max_edge_length, cons
   RedRefineStats stats;
   for (int pass = 0; pass < options.max_passes; ++pass) {
     RedPass red(mesh, options, stats);
-    if (!red.run(max_edge_length)) break;
+    const bool refined = red.run(max_edge_length);
+    long long interior = 0;
+    if (options.scope == RedScope::kActiveFront) interior = split_long_interior_edges_at_boundary(mesh, max_edge_length);
+    stats.interior_splits += interior;
+    stats.splits += interior;
+    if (!refined && interior == 0) break;
     ++stats.passes;
   }
   return stats;

@@ -27,7 +27,18 @@
 
 namespace advol {
 
+// Which tets are refined red.
+//   kAllLongEdges: every tet incident to an edge longer than l (the thesis's text, section 3.4).
+//   kActiveFront: what the thesis's public code does (search_split + split_int): only boundary edges
+//     longer than l with an active end (vertex attribute "active" > 0, set by the advancing loop)
+//     count, and only the boundary tet under each of their two boundary faces is refined red; then
+//     every interior edge longer than l with a boundary end is split plainly (no repair). Interior
+//     edges between interior vertices are left alone. Without an "active" attribute no vertex is
+//     active and only the interior splits happen.
+enum class RedScope { kAllLongEdges, kActiveFront };
+
 struct RedRefineOptions {
+  RedScope scope = RedScope::kAllLongEdges;
   // Each pass finds the long edges of the mesh as it is, splits and repairs. The function stops
   // early when no edge is longer than l, so a large value means "until every edge is <= l".
   int max_passes = 1;
@@ -62,6 +73,7 @@ struct RedRefineStats {
   long long diagonal_flips = 0;  // octahedron diagonal changes (also 4-4 flips)
   long long postponed = 0;       // flip attempts put off for a later round
   long long unflippable = 0;     // bad edges left in place
+  long long interior_splits = 0; // kActiveFront: plain splits of long interior edges at the boundary
   long long new_vertices = 0;
 };
 
