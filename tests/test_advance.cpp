@@ -1,8 +1,11 @@
 // The advancing loop's parts: the move guard's refusals, activity and fronts, start shapes.
 #include <catch2/catch.hpp>
 
+#include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
 #include "core/advance/move_guard.h"
+#include "core/quality/mesh_quality.h"
+#include "core/validate/self_intersections.h"
 #include "mesh_builders.h"
 #include "strategies/start/icosphere_start.h"
 #include "strategies/start/single_tet_start.h"
@@ -172,4 +175,52 @@ TEST_CASE("start shapes are valid balls with the requested bounding-box diagonal
   TetMesh t = SingleTetStart(SingleTetOptions{}).build(centre, 0.5);
   CHECK(t.check_invariants().ok);
   CHECK(t.boundary_surface().bounding_box().diagonal() == Approx(0.5));
+}
+
+TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);  // the guard's T: out of the way
+  const AabbTree tree(face_boxes(far_target));
+  FakeTarget unit_sphere;  // the distance check's T: the ball's own sphere
+  unit_sphere.distance = [](const Vec3& p) { return std::abs(p.norm() - 1.0); };
+  TetMesh m = test::tet_ball(2);
+  // A boundary vertex slid 90% of the way to a boundary neighbour: its faces on that edge turn into needles.
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  const int v = guard.boundary().boundary_vertices().front();
+  const int u = guard.boundary().boundary_neighbours(v).front();
+  const Vec3 towards = m.positions[v] + 0.9 * (m.positions[u] - m.positions[v]);
+  REQUIRE(guard.move(v, towards, TargetCheck::kNone) != MoveOutcome::kUndone);
+  const double volume = m.total_volume();
+  const double worst_before = mesh_quality(m).scaled_jacobian.min;
+  const int tets_before = m.num_live_tets();
+
+  SECTION("collapsed when the new faces stay near T") {
+    const NeedleCollapseStats s = collapse_boundary_needles(m, guard, unit_sphere, {20.0, 0.2});
+    CHECK(s.needles > 0);
+    CHECK(s.collapsed >= 1);
+    m.compact();
+    REQUIRE(m.check_invariants().ok);
+    CHECK(m.total_volume() == Approx(volume).epsilon(0.05));  // one boundary vertex fewer, nearly the same ball
+    CHECK(mesh_quality(m).inverted == 0);
+    CHECK(mesh_quality(m).scaled_jacobian.min > worst_before);
+    const TriMesh b = m.boundary_surface();
+    CHECK(find_self_intersections(b.vertices, b.faces, std::vector<char>(b.faces.size(), 1), 1).pairs == 0);
+  }
+  SECTION("refused when the new faces would stray from T farther than the faces they replace") {
+    // A T that passes exactly through the centroids of M's current boundary faces and nowhere else.
+    std::vector<Vec3> centroids;
+    for (int f = 0; f < guard.boundary().num_faces(); ++f) {
+      const Tri& t = guard.boundary().face(f);
+      centroids.push_back((m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0);
+    }
+    FakeTarget through_centroids;
+    through_centroids.distance = [&](const Vec3& p) {
+      for (const Vec3& c : centroids) if ((p - c).norm() < 1e-12) return 0.0;
+      return 1.0;
+    };
+    const NeedleCollapseStats s = collapse_boundary_needles(m, guard, through_centroids, {20.0, 1e-9});
+    CHECK(s.needles > 0);
+    CHECK(s.collapsed == 0);
+    CHECK(s.refused_distance > 0);
+    CHECK(m.num_live_tets() == tets_before);
+  }
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/mesh_strategies.h"
@@ -43,6 +44,9 @@ struct AdvanceOptions {
   bool project_at_end = true;
   // After the projection: rounds of (smoother pass, refinement) with the boundary kept on its surface.
   int final_quality_passes = 0;
+  // In each final round, boundary triangles with an angle below this many degrees lose their shortest
+  // edge (core/advance/boundary_needles.h). 0 = off (thesis).
+  double needle_collapse_angle_deg = 0;
   GuardOptions guard;
 };
 
@@ -80,6 +84,7 @@ struct AdvanceResult {
   int faces_away_from_target = 0;  // boundary faces whose centroid is farther than max(reach, l/4) from T
   int iterations = 0;
   MoveStats projection_moves;
+  NeedleCollapseStats needle_collapses;  // summed over the final rounds
   double seconds = 0;
 };
 

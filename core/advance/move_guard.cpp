@@ -97,37 +97,62 @@ bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
   return true;
 }
 
+namespace {
+
+// Whether two boundary triangles of M clash (intersect beyond what they share): the vertices they
+// share decide which exact test applies. `pos` gives each vertex's position.
+template <class Position>
+bool boundary_triangles_clash(const Tri& a, const Tri& b, const Box3& a_box, Position pos) {
+  int shared[3], na = 0;
+  int a_only[3], nao = 0, b_only[3], nbo = 0;
+  for (int x : a) (std::find(b.begin(), b.end(), x) != b.end() ? shared[na++] : a_only[nao++]) = x;
+  for (int y : b) if (std::find(a.begin(), a.end(), y) == a.end()) b_only[nbo++] = y;
+  if (na == 0) {
+    // The grid cell matched, the boxes need not: disjoint closed boxes cannot hold touching triangles.
+    Box3 b_box;
+    for (int y : b) b_box.extend(pos(y));
+    if (!a_box.overlaps(b_box)) return false;
+    return triangles_intersect(pos(a[0]), pos(a[1]), pos(a[2]), pos(b[0]), pos(b[1]), pos(b[2]));
+  }
+  if (na == 1)
+    return triangles_sharing_vertex_intersect(pos(shared[0]), pos(a_only[0]), pos(a_only[1]), pos(b_only[0]),
+                                              pos(b_only[1]));
+  if (na == 2) return triangles_sharing_edge_overlap(pos(shared[0]), pos(shared[1]), pos(a_only[0]), pos(b_only[0]));
+  return false;  // the same triangle twice cannot happen on a manifold boundary
+}
+
+}  // namespace
+
 bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
   auto pos = [&](int u) -> const Vec3& { return u == v ? p : mesh_.positions[u]; };
   for (const int* f = boundary_.umbrella_begin(v); f != boundary_.umbrella_end(v); ++f) {
     const Tri& a = boundary_.face(*f);
     Box3 box;
     for (int u : a) box.extend(pos(u));
-    const bool clear = boundary_.for_each_face_near(box, [&](int g) {
-      if (g == *f) return true;
-      const Tri& b = boundary_.face(g);
-      // Shared vertices decide which exact test applies.
-      int shared[3], na = 0;
-      int a_only[3], nao = 0, b_only[3], nbo = 0;
-      for (int x : a) (std::find(b.begin(), b.end(), x) != b.end() ? shared[na++] : a_only[nao++]) = x;
-      for (int y : b) if (std::find(a.begin(), a.end(), y) == a.end()) b_only[nbo++] = y;
-      if (na == 0) {
-        // The grid cell matched, the boxes need not: disjoint closed boxes cannot hold touching triangles.
-        Box3 b_box;
-        for (int y : b) b_box.extend(pos(y));
-        if (!box.overlaps(b_box)) return true;
-        return !triangles_intersect(pos(a[0]), pos(a[1]), pos(a[2]), pos(b[0]), pos(b[1]), pos(b[2]));
-      }
-      if (na == 1)
-        return !triangles_sharing_vertex_intersect(pos(shared[0]), pos(a_only[0]), pos(a_only[1]),
-                                                   pos(b_only[0]), pos(b_only[1]));
-      if (na == 2)
-        return !triangles_sharing_edge_overlap(pos(shared[0]), pos(shared[1]), pos(a_only[0]), pos(b_only[0]));
-      return true;  // the same triangle twice cannot happen on a manifold boundary
-    });
+    const bool clear = boundary_.for_each_face_near(
+        box, [&](int g) { return g == *f || !boundary_triangles_clash(a, boundary_.face(g), box, pos); });
     if (!clear) return false;
   }
   return true;
+}
+
+bool MoveGuard::replacement_keeps_boundary_embedded(const std::vector<int>& removed,
+                                                    const std::vector<Tri>& added) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto pos = [&](int u) -> const Vec3& { return mesh_.positions[u]; };
+  bool clear = true;
+  for (size_t i = 0; i < added.size() && clear; ++i) {
+    Box3 box;
+    for (int u : added[i]) box.extend(pos(u));
+    clear = boundary_.for_each_face_near(box, [&](int g) {
+      if (std::find(removed.begin(), removed.end(), g) != removed.end()) return true;
+      return !boundary_triangles_clash(added[i], boundary_.face(g), box, pos);
+    });
+    for (size_t j = i + 1; j < added.size() && clear; ++j) clear = !boundary_triangles_clash(added[i], added[j], box, pos);
+  }
+  check_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!clear) ++refusals_.self_intersection;
+  return clear;
 }
 
 }  // namespace advol

@@ -43,6 +43,11 @@ class MoveGuard {
   // Would v be valid at p? Does not change the mesh.
   bool position_is_valid(int v, const Vec3& p, TargetCheck check) const;
 
+  // For topological changes of the boundary (a collapse of a boundary edge): would M's boundary stay
+  // free of self-intersections if its faces `removed` (ids in boundary()) were replaced by `added`
+  // (vertex triples at the current positions)? Counts a refusal as a self-intersection.
+  bool replacement_keeps_boundary_embedded(const std::vector<int>& removed, const std::vector<Tri>& added) const;
+
   const BoundaryIndex& boundary() const { return boundary_; }
   const TetMesh& mesh() const { return mesh_; }
   const GuardOptions& options() const { return options_; }

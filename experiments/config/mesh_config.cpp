@@ -43,6 +43,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
   c.project_at_end = adv.boolean("project_at_end", c.project_at_end);
   c.final_quality_passes = adv.integer("final_quality_passes", c.final_quality_passes, 0, 100);
+  c.needle_collapse_angle = adv.number("needle_collapse_angle", c.needle_collapse_angle, 0.0, 60.0);
   adv.finish();
 
   JsonOptions lim(in.object("limits"), "limits");
@@ -76,7 +77,8 @@ nlohmann::json MeshConfig::resolved() const {
                    {"blocked_refinement_levels", blocked_refinement_levels},
                    {"smoothing_after_advance", smoothing_after_advance},
                    {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end},
-                   {"final_quality_passes", final_quality_passes}}},
+                   {"final_quality_passes", final_quality_passes},
+                   {"needle_collapse_angle", needle_collapse_angle}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
   };

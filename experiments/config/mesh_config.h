@@ -28,6 +28,7 @@ struct MeshConfig {
   int smoothing_after_refine = 1;
   bool project_at_end = true;
   int final_quality_passes = 0;
+  double needle_collapse_angle = 0;  // degrees; 0: off (thesis)
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

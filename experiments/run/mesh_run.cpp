@@ -128,6 +128,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.smoothing_after_refine = config.smoothing_after_refine;
   o.project_at_end = config.project_at_end;
   o.final_quality_passes = config.final_quality_passes;
+  o.needle_collapse_angle_deg = config.needle_collapse_angle;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
@@ -183,6 +184,11 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
         {"mesh_to_target_mean", dist.percent(dist.mesh_to_target.mean)},
         {"target_to_mesh_max", dist.percent(dist.target_to_mesh.max)},
         {"target_to_mesh_mean", dist.percent(dist.target_to_mesh.mean)}}},
+      {"needle_collapses", {{"needles", result.needle_collapses.needles}, {"collapsed", result.needle_collapses.collapsed},
+                            {"refused_topology", result.needle_collapses.refused_topology},
+                            {"refused_quality", result.needle_collapses.refused_quality},
+                            {"refused_distance", result.needle_collapses.refused_distance},
+                            {"refused_intersection", result.needle_collapses.refused_intersection}}},
       {"projection_moves", {{"accepted", result.projection_moves.accepted}, {"bisected", result.projection_moves.bisected},
                             {"undone", result.projection_moves.undone}}},
   };
