@@ -114,10 +114,11 @@ TEST_CASE("sweep expansion: cartesian product, stable ids, only affected ids cha
   CHECK(changed == 4);
 
   // Leaving out options that are at their defaults does not change the resolved config, hence the ids
-  // (configs/thesis.json spells out "advance" with every value at MeshConfig's default).
+  // (configs/thesis.json spells these "advance" values out at MeshConfig's defaults).
   nlohmann::json implicit_defaults = spec;
   implicit_defaults["base"] = load_json_file(test::source_path("configs/thesis.json"));
-  REQUIRE(implicit_defaults["base"].erase("advance") == 1);
+  for (const char* key : {"max_bisections", "smoothing_after_advance", "smoothing_after_refine", "project_at_end"})
+    REQUIRE(implicit_defaults["base"]["advance"].erase(key) == 1);
   const Sweep c = expand_sweep(implicit_defaults, folder, "test");
   for (size_t i = 0; i < b.cells.size(); ++i) CHECK(c.cells[i].id == b.cells[i].id);
 }
