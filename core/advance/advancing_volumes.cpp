@@ -187,7 +187,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   // Each round ends with the boundary back on T (the smoother keeps inactive vertices at their
   // distance from T, refinement splits boundary edges at chord midpoints); a last refinement removes
   // what that final projection flattened.
-  // New boundary faces may stray from T as far as a chord may (the "faces away" test below).
+  // How far a boundary face may stray from T: a chord of T strays by its sagitta, l^2 / 8R, under l/4
+  // wherever T's radius of curvature R is at least l/2. Bounds the needle collapse's new faces and
+  // the "faces away from T" test below.
   const double chord_distance = std::max(projection_reach, 0.25 * o.target_edge_length);
   const NeedleCollapseOptions needles{o.needle_collapse_angle_deg, chord_distance};
   for (int k = 0; k < o.final_quality_passes; ++k) {
@@ -215,13 +217,10 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     const BoundaryIndex& boundary = guard.boundary();
     for (int v : boundary.boundary_vertices())
       if (in.queries.closest.closest(mesh.positions[v]).distance > projection_reach) ++result.left_away_from_target;
-    // A chord of T strays from T by its sagitta, l^2 / 8R: under l/4 wherever T's radius of
-    // curvature R is at least l/2.
-    const double cap_distance = chord_distance;
     for (int f = 0; f < boundary.num_faces(); ++f) {
       const Tri& tri = boundary.face(f);
       const Vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;
-      if (in.queries.closest.closest(centroid).distance > cap_distance) ++result.faces_away_from_target;
+      if (in.queries.closest.closest(centroid).distance > chord_distance) ++result.faces_away_from_target;
     }
     if (result.left_away_from_target > 0 || result.faces_away_from_target > 0) {
       result.converged = false;

@@ -9,8 +9,8 @@
 // A collapse is accepted only if: the link condition holds and every new tet is positive (exact;
 // core/ops/edge_collapse.h); the worst scaled Jacobian of the new tets beats that of the tets they
 // replace; every new boundary face's centroid is within max_face_distance of T, or no farther than
-// the farthest centroid of the faces it replaces (the boundary keeps following T); and the new faces keep M's boundary free of self-intersections (the move guard's
-// exact tests). Crossing T by a chord is allowed, as for the final projection: the kept vertex is on T.
+// the farthest centroid of the faces it replaces (the boundary keeps following T); and the new faces
+// keep M's boundary free of self-intersections (the move guard's exact tests). Crossing T by a chord is allowed, as for the final projection: the kept vertex is on T.
 //
 // Deterministic: candidates by (smallest angle, sorted ids); the guard is rebuilt after each collapse.
 #include "core/advance/move_guard.h"

@@ -6,6 +6,16 @@
 #include "core/geometry/predicates.h"
 
 namespace advol {
+namespace {
+
+// Adds the seconds from its construction to its destruction to `total` (the guard's check time).
+struct ScopedSeconds {
+  double& total;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  ~ScopedSeconds() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+};
+
+}  // namespace
 
 std::vector<Box3> face_boxes(const TriMesh& mesh) {
   std::vector<Box3> boxes(mesh.faces.size());
@@ -41,11 +51,7 @@ bool MoveGuard::place(int v, const Vec3& p, TargetCheck check) {
 MoveOutcome MoveGuard::move_halving(int v, const Vec3& destination, TargetCheck check, int max_bisections) {
   const Vec3 start = mesh_.positions[v];
   if (!destination.allFinite()) return MoveOutcome::kUndone;
-  const auto t0 = std::chrono::steady_clock::now();
-  struct AddElapsed {
-    double& total; std::chrono::steady_clock::time_point t0;
-    ~AddElapsed() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
-  } timer{check_seconds_, t0};
+  const ScopedSeconds timer{check_seconds_};
   const std::vector<int> star = mesh_.vertex_star(v);
   Vec3 step = destination - start;
   for (int attempt = 0; attempt <= max_bisections; ++attempt, step *= 0.5) {
@@ -138,7 +144,7 @@ bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
 
 bool MoveGuard::replacement_keeps_boundary_embedded(const std::vector<int>& removed,
                                                     const std::vector<Tri>& added) const {
-  const auto t0 = std::chrono::steady_clock::now();
+  const ScopedSeconds timer{check_seconds_};
   auto pos = [&](int u) -> const Vec3& { return mesh_.positions[u]; };
   bool clear = true;
   for (size_t i = 0; i < added.size() && clear; ++i) {
@@ -150,7 +156,6 @@ bool MoveGuard::replacement_keeps_boundary_embedded(const std::vector<int>& remo
     });
     for (size_t j = i + 1; j < added.size() && clear; ++j) clear = !boundary_triangles_clash(added[i], added[j], box, pos);
   }
-  check_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!clear) ++refusals_.self_intersection;
   return clear;
 }

@@ -155,6 +155,13 @@ std::vector<BoundaryFace> TetMesh::boundary_faces() const {
   return out;
 }
 
+std::vector<char> TetMesh::boundary_vertex_flags() const {
+  std::vector<char> flags(num_vertices(), 0);
+  for (const BoundaryFace& f : boundary_faces())
+    for (int u : face_vertices(f.tet, f.local)) flags[u] = 1;
+  return flags;
+}
+
 std::vector<int> TetMesh::vertex_star(int v) const {
   // Membership of the growing star by stamp: the hottest query of the refinement and smoothing loops,
   // where a linear search of the star per neighbour cost a fifth of a run. One stamp array per thread

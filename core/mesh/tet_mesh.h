@@ -71,6 +71,9 @@ class TetMesh {
   bool is_boundary_face(int t, int local) const { return neighbours[t][local] == kNoTet; }
 
   std::vector<BoundaryFace> boundary_faces() const;
+  // 1 for every vertex on a boundary face, 0 otherwise (indexed by vertex id): one pass over the tets,
+  // for callers that ask about many vertices (is_boundary_vertex walks one star).
+  std::vector<char> boundary_vertex_flags() const;
   // Live tets around vertex v, found by walking the neighbour table from vertex_tet[v].
   std::vector<int> vertex_star(int v) const;
   // Live tets containing both a and b (the shell of edge ab); empty if there is no such edge.

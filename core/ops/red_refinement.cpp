@@ -266,9 +266,7 @@ class RedPass {
 // kActiveFront's second step: interior edges longer than l with at least one boundary end, split
 // at their midpoints in sorted order (a split removes only its own edge, so the list stays valid).
 long long split_long_interior_edges_at_boundary(TetMesh& mesh, double max_edge_length) {
-  std::vector<char> on_boundary(mesh.num_vertices(), 0);
-  for (const BoundaryFace& f : mesh.boundary_faces())
-    for (int k = 0; k < 3; ++k) on_boundary[mesh.tets[f.tet][kTetFace[f.local][k]]] = 1;
+  const std::vector<char> on_boundary = mesh.boundary_vertex_flags();
   const double max_squared = max_edge_length * max_edge_length;
   std::vector<Edge> long_edges;
   for (int t = 0; t < mesh.tet_slots(); ++t) {

@@ -88,9 +88,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
     s.short_edges += static_cast<long long>(candidates.size());
     const long long before = s.collapses;
     // Only interior vertices are removed, so the boundary's vertex set holds for the whole pass.
-    std::vector<char> on_boundary(mesh.num_vertices(), 0);
-    for (const auto& f : mesh.boundary_faces())
-      for (int u : mesh.face_vertices(f.tet, f.local)) on_boundary[u] = 1;
+    const std::vector<char> on_boundary = mesh.boundary_vertex_flags();
     for (const ShortEdge& c : candidates) {
       const int a = c.edge[0], b = c.edge[1];
       if (mesh.vertex_tet[a] == kNoTet || mesh.vertex_tet[b] == kNoTet) continue;  // removed this pass

@@ -8,9 +8,7 @@
 namespace advol {
 
 BoundaryDistance boundary_vertex_distance(const TetMesh& mesh, const ClosestPointQuery& closest) {
-  std::vector<char> on_boundary(mesh.num_vertices(), 0);
-  for (const auto& bf : mesh.boundary_faces())
-    for (int v : mesh.face_vertices(bf.tet, bf.local)) on_boundary[v] = 1;
+  const std::vector<char> on_boundary = mesh.boundary_vertex_flags();
   std::vector<int> verts;
   for (int v = 0; v < mesh.num_vertices(); ++v) if (on_boundary[v]) verts.push_back(v);
   std::vector<double> d(verts.size());
