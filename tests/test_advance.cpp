@@ -3,8 +3,11 @@
 
 #include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
+#include "core/advance/boundary_projection.h"
 #include "core/advance/move_guard.h"
+#include "core/advance/reach_target.h"
 #include "core/quality/mesh_quality.h"
+#include "core/quality/tet_quality.h"
 #include "core/validate/self_intersections.h"
 #include "mesh_builders.h"
 #include "strategies/start/icosphere_start.h"
@@ -222,5 +225,121 @@ TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", 
     CHECK(s.collapsed == 0);
     CHECK(s.refused_distance > 0);
     CHECK(m.num_live_tets() == tets_before);
+  }
+}
+
+// T = the unit sphere, with exact radial closest points (the ball's boundary vertices lie on it).
+struct UnitSphereTarget : ClosestPointQuery {
+  ClosestPoint closest(const Vec3& p) const override {
+    ClosestPoint c;
+    c.point = p / p.norm();
+    c.distance = std::abs(p.norm() - 1.0);
+    c.face = 0;
+    return c;
+  }
+  ClosestPoint closest_within(const Vec3& p, double) const override { return closest(p); }
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double star_worst(const TetMesh& m, int v) {
+  double worst = 1;
+  for (int t : m.vertex_star(v)) {
+    const Tet& x = m.tets[t];
+    worst = std::min(worst, tet_scaled_jacobian(m.positions[x[0]], m.positions[x[1]], m.positions[x[2]], m.positions[x[3]]));
+  }
+  return worst;
+}
+
+TEST_CASE("the quality-floored projection brings a boundary vertex left short of T back onto T and keeps its star valid", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);  // the guard's T: out of the way
+  const AabbTree tree(face_boxes(far_target));
+  const UnitSphereTarget unit_sphere;
+  TetMesh m = test::tet_ball(2);
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  const int v = guard.boundary().boundary_vertices().front();
+  const Vec3 on_sphere = m.positions[v];
+  REQUIRE(unit_sphere.closest(on_sphere).distance < 1e-12);
+  // Dented inwards by a fifth of the radius: a vertex the advance left short of T.
+  REQUIRE(guard.move(v, 0.8 * on_sphere, TargetCheck::kNone) == MoveOutcome::kAccepted);
+  const double dented_worst = star_worst(m, v);
+  const std::vector<Vec3> before = m.positions;
+
+  SECTION("pulled onto T when its star keeps the quality floor") {
+    const MoveStats s = project_boundary_onto_target(m, guard, unit_sphere, {0.05, kInf, 0.2, 0, 4});
+    CHECK(s.accepted == 1);
+    CHECK(s.undone == 0);
+    CHECK(unit_sphere.closest(m.positions[v]).distance < 1e-9);
+    CHECK(star_worst(m, v) >= std::min(0.2, dented_worst));
+    CHECK(all_positive(m));
+    for (int u = 0; u < m.num_vertices(); ++u)
+      if (u != v) CHECK(m.positions[u] == before[u]);  // every other vertex is within reach: left alone
+  }
+  SECTION("left where it is when it is within reach") {
+    const MoveStats s = project_boundary_onto_target(m, guard, unit_sphere, {0.25, kInf, 0.2, 0, 4});
+    CHECK(s.accepted + s.bisected + s.undone == 0);
+    CHECK(m.positions == before);
+  }
+  SECTION("never leaves the star worse than it was when the floor is out of reach") {
+    // No tet reaches a scaled Jacobian of 1, so the floor is the dented star's own worst.
+    const MoveStats s = project_boundary_onto_target(m, guard, unit_sphere, {0.05, kInf, 1.0, 0, 4});
+    CHECK(s.accepted + s.bisected + s.undone == 1);
+    CHECK(star_worst(m, v) >= dented_worst);
+    CHECK(all_positive(m));
+  }
+}
+
+struct NoSmoothing : Smoother {
+  MoveStats smooth(TetMesh&, MoveGuard&) override { return {}; }
+};
+
+// Distances from T of M's boundary face centroids.
+std::vector<double> face_centroid_distances(const TetMesh& m, const ClosestPointQuery& target) {
+  std::vector<double> d;
+  const TriMesh b = m.boundary_surface();
+  for (const auto& t : b.faces) d.push_back(target.closest((b.vertices[t[0]] + b.vertices[t[1]] + b.vertices[t[2]]) / 3.0).distance);
+  return d;
+}
+
+long long count_over(const std::vector<double>& values, double limit) {
+  return std::count_if(values.begin(), values.end(), [&](double x) { return x > limit; });
+}
+
+TEST_CASE("reaching T at the end splits faces whose middle is away from T, with the new vertices on T", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);
+  const AabbTree tree(face_boxes(far_target));
+  const UnitSphereTarget unit_sphere;
+  TetMesh m = test::tet_ball(1);  // every boundary vertex on the unit sphere, the faces chords inside it
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  NoSmoothing no_smoothing;
+  const std::vector<double> before = face_centroid_distances(m, unit_sphere);
+  const double far = 0.9 * *std::max_element(before.begin(), before.end());
+  const long long far_before = count_over(before, far);
+  REQUIRE(far_before > 0);
+  const double worst_before = mesh_quality(m).scaled_jacobian.min;
+  ReachTargetOptions o;
+  o.pull.min_distance = 0.05;
+  o.pull.min_scaled_jacobian = 0.1;
+  o.face_distance = far;
+  o.rounds = 3;
+  const ReachTargetStats s = reach_target(m, guard, unit_sphere, no_smoothing, o);
+  CHECK(s.face_splits > 0);
+  REQUIRE(m.check_invariants().ok);
+  CHECK(all_positive(m));
+  CHECK(count_over(face_centroid_distances(m, unit_sphere), far) < far_before);
+  CHECK(mesh_quality(m).scaled_jacobian.min >= std::min(worst_before, 0.1));
+  for (int v : guard.boundary().boundary_vertices()) CHECK(unit_sphere.closest(m.positions[v]).distance < 1e-9);
+
+  SECTION("and leaves M alone when no face is away from T and no vertex is") {
+    TetMesh fresh = test::tet_ball(1);
+    MoveGuard fresh_guard(fresh, far_target, tree, 0.5, GuardOptions{8});
+    const int tets = fresh.num_live_tets();
+    const std::vector<Vec3> positions = fresh.positions;
+    o.face_distance = 1.0;  // no centroid is that far
+    const ReachTargetStats none = reach_target(fresh, fresh_guard, unit_sphere, no_smoothing, o);
+    CHECK(none.face_splits == 0);
+    CHECK(none.pulls.accepted + none.pulls.bisected == 0);
+    CHECK(fresh.num_live_tets() == tets);
+    CHECK(fresh.positions == positions);
   }
 }

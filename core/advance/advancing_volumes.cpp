@@ -54,19 +54,6 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
   return stats;
 }
 
-// Final step (thesis 3.6): boundary vertices within `reach` of T (all of them once converged, since
-// inactive vertices are within d) onto their closest point of T, guarded (orientation and
-// self-intersection; crossing T is allowed here, since the faces are chords of T).
-MoveStats project_boundary(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, double reach) {
-  MoveStats stats;
-  const std::vector<int> verts = guard.boundary().boundary_vertices();
-  for (int v : verts) {
-    const ClosestPoint c = closest.closest(mesh.positions[v]);
-    if (c.distance <= reach) guard.move(v, c.point, TargetCheck::kNone, stats);
-  }
-  return stats;
-}
-
 }  // namespace
 
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, IterationObserver* observer) {
@@ -176,10 +163,18 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     if (o.max_tets > 0 && mesh.num_live_tets() > o.max_tets) { result.stop_reason = "tet cap"; break; }
   }
   // Boundary vertices near T go onto it (thesis 3.6; inactive ones sit up to reactivation_factor * d
-  // away). Vertices frozen far from T stay where they stopped: dragging them onto T across a whole
-  // region flattens the tets behind them.
+  // away). Vertices frozen farther away are pulled only if asked, and only after the last refinement
+  // (see below).
   const double projection_reach = std::max(1.0, o.reactivation_factor) * o.inactive_threshold;
-  if (o.project_at_end) result.projection_moves = project_boundary(mesh, guard, in.queries.closest, projection_reach);
+  BoundaryProjection near_target, frozen;
+  near_target.max_distance = frozen.min_distance = projection_reach;
+  frozen.min_scaled_jacobian = o.frozen_pull_min_scaled_jacobian;
+  frozen.min_dihedral_deg = o.frozen_pull_min_dihedral_deg;
+  frozen.max_halvings = o.guard.max_bisections;
+  auto project = [&] {
+    if (o.project_at_end) result.projection_moves += project_boundary_onto_target(mesh, guard, in.queries.closest, near_target);
+  };
+  project();
   // Final quality pass: no vertex is active any more, so the smoother keeps the boundary on the
   // projected surface and refinement only splits and flips.
   std::vector<double>& active = mesh.vertex_attributes.get_or_add("active");
@@ -205,10 +200,20 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     in.refinement.refine(mesh, o.target_edge_length);
     mesh.compact();
     guard.rebuild();
-    if (o.project_at_end) result.projection_moves += project_boundary(mesh, guard, in.queries.closest, projection_reach);
+    project();
   }
   if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();
+  // What the advance left short of T is pulled onto it, after the last refinement (reach_target.h).
+  if (o.frozen_pull_min_scaled_jacobian > 0 && o.project_at_end) {
+    guard.rebuild();
+    ReachTargetOptions reach;
+    reach.pull = frozen;
+    reach.face_distance = o.split_far_faces ? chord_distance : 0;
+    const ReachTargetStats s = reach_target(mesh, guard, in.queries.closest, in.smoother, reach);
+    result.frozen_pulls += s.pulls;
+    result.far_face_splits += s.face_splits;
+  }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex
   // is then on T but the faces capping the mouth are not. Either way, say so.

@@ -7,6 +7,8 @@
 
 #include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
+#include "core/advance/reach_target.h"
+#include "core/advance/boundary_projection.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/mesh_strategies.h"
 #include "core/interfaces/target_queries.h"
@@ -47,6 +49,14 @@ struct AdvanceOptions {
   // In each final round, boundary triangles with an angle below this many degrees lose their shortest
   // edge (core/advance/boundary_needles.h). 0 = off (thesis).
   double needle_collapse_angle_deg = 0;
+  // After the last refinement, boundary vertices farther than the projection reach from T (frozen
+  // short of it) are pulled onto T while every tet of their star keeps this scaled Jacobian and
+  // dihedral angle, or no worse than it was (core/advance/boundary_projection.h). 0 = off (thesis).
+  double frozen_pull_min_scaled_jacobian = 0;
+  double frozen_pull_min_dihedral_deg = 0;
+  // With the pull: boundary faces whose centroid stays farther than the chord distance from T get
+  // their longest edge split and the new vertex pulled (core/advance/reach_target.h).
+  bool split_far_faces = false;
   GuardOptions guard;
 };
 
@@ -85,6 +95,8 @@ struct AdvanceResult {
   int iterations = 0;
   MoveStats projection_moves;
   NeedleCollapseStats needle_collapses;  // summed over the final rounds
+  MoveStats frozen_pulls;                // summed over the end of the run
+  long long far_face_splits = 0;
   double seconds = 0;
 };
 

@@ -44,6 +44,9 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.project_at_end = adv.boolean("project_at_end", c.project_at_end);
   c.final_quality_passes = adv.integer("final_quality_passes", c.final_quality_passes, 0, 100);
   c.needle_collapse_angle = adv.number("needle_collapse_angle", c.needle_collapse_angle, 0.0, 60.0);
+  c.frozen_pull_min_sj = adv.number("frozen_pull_min_sj", c.frozen_pull_min_sj, 0.0, 1.0);
+  c.frozen_pull_min_dihedral = adv.number("frozen_pull_min_dihedral", c.frozen_pull_min_dihedral, 0.0, 70.0);
+  c.split_far_faces = adv.boolean("split_far_faces", c.split_far_faces);
   adv.finish();
 
   JsonOptions lim(in.object("limits"), "limits");
@@ -78,7 +81,9 @@ nlohmann::json MeshConfig::resolved() const {
                    {"smoothing_after_advance", smoothing_after_advance},
                    {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end},
                    {"final_quality_passes", final_quality_passes},
-                   {"needle_collapse_angle", needle_collapse_angle}}},
+                   {"needle_collapse_angle", needle_collapse_angle},
+                   {"frozen_pull_min_sj", frozen_pull_min_sj},
+                   {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
   };

@@ -29,6 +29,9 @@ struct MeshConfig {
   bool project_at_end = true;
   int final_quality_passes = 0;
   double needle_collapse_angle = 0;  // degrees; 0: off (thesis)
+  double frozen_pull_min_sj = 0;        // pull vertices frozen short of T onto it, stars kept at this SJ; 0: off (thesis)
+  double frozen_pull_min_dihedral = 0;  // ... and at this dihedral angle, degrees
+  bool split_far_faces = false;         // with the pull: split faces whose middle stays away from T
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

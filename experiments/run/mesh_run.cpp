@@ -129,6 +129,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.project_at_end = config.project_at_end;
   o.final_quality_passes = config.final_quality_passes;
   o.needle_collapse_angle_deg = config.needle_collapse_angle;
+  o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
+  o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
+  o.split_far_faces = config.split_far_faces;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
@@ -191,6 +194,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                             {"refused_intersection", result.needle_collapses.refused_intersection}}},
       {"projection_moves", {{"accepted", result.projection_moves.accepted}, {"bisected", result.projection_moves.bisected},
                             {"undone", result.projection_moves.undone}}},
+      {"far_face_splits", result.far_face_splits},
+      {"frozen_pulls", {{"accepted", result.frozen_pulls.accepted}, {"bisected", result.frozen_pulls.bisected},
+                        {"undone", result.frozen_pulls.undone}}},
   };
   // Exact, so the checks above hold for the written coordinates too.
   if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))

@@ -1,0 +1,112 @@
+#include "core/advance/reach_target.h"
+
+#include <algorithm>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "core/ops/edge_split.h"
+#include "core/quality/tet_quality.h"
+
+namespace advol {
+namespace {
+
+// The longest edge of every boundary face whose centroid is farther than `distance` from T.
+std::set<std::pair<int, int>> edges_of_far_faces(const TetMesh& mesh, const BoundaryIndex& boundary,
+                                                 const ClosestPointQuery& closest, double distance) {
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < boundary.num_faces(); ++f) {
+    const Tri& t = boundary.face(f);
+    const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    if (closest.closest(centroid).distance <= distance) continue;
+    int longest = 0;
+    double length = -1;
+    for (int k = 0; k < 3; ++k) {
+      const double len = (mesh.positions[t[k]] - mesh.positions[t[(k + 1) % 3]]).squaredNorm();
+      if (len > length) { length = len; longest = k; }
+    }
+    const int a = t[longest], b = t[(longest + 1) % 3];
+    edges.insert({std::min(a, b), std::max(a, b)});
+  }
+  return edges;
+}
+
+
+// Every tet the split of ab at p would make (each tet of ab's shell with b, then a, replaced by p)
+// keeps the floors (absolute here: the new tets replace tets that may be better).
+bool split_keeps_floor(const TetMesh& mesh, int a, int b, const Vec3& p, const BoundaryProjection& floor) {
+  for (int t : mesh.edge_shell(a, b))
+    for (int replaced : {b, a}) {
+      Vec3 x[4];
+      for (int k = 0; k < 4; ++k) x[k] = mesh.tets[t][k] == replaced ? p : mesh.positions[mesh.tets[t][k]];
+      if (tet_scaled_jacobian(x[0], x[1], x[2], x[3]) < floor.min_scaled_jacobian) return false;
+      if (floor.min_dihedral_deg > 0)
+        for (double angle : tet_dihedral_angles_deg(x[0], x[1], x[2], x[3]))
+          if (angle < floor.min_dihedral_deg) return false;
+    }
+  return true;
+}
+
+// Splits each edge at the point of T closest to its midpoint where the new tets keep the floor and
+// M's boundary stays embedded. The guard's index is not updated between splits, so a split whose new
+// faces come near faces an earlier split of this call changed waits for the next round.
+long long split_edges_onto_target(TetMesh& mesh, const MoveGuard& guard, const ClosestPointQuery& closest,
+                                  const std::set<std::pair<int, int>>& edges, const BoundaryProjection& floor) {
+  const BoundaryIndex& boundary = guard.boundary();
+  std::vector<Box3> changed;
+  const int probe = mesh.add_vertex(Vec3::Zero());  // stands for the new vertex in the checks; no tet uses it
+  long long splits = 0;
+  for (const auto& [a, b] : edges) {
+    std::vector<int> faces;  // the two boundary faces on ab
+    for (const int* f = boundary.umbrella_begin(a); f != boundary.umbrella_end(a); ++f) {
+      const Tri& t = boundary.face(*f);
+      if (t[0] == b || t[1] == b || t[2] == b) faces.push_back(*f);
+    }
+    if (faces.size() != 2) continue;
+    const Vec3 p = closest.closest(0.5 * (mesh.positions[a] + mesh.positions[b])).point;
+    if (!split_keeps_floor(mesh, a, b, p, floor)) continue;
+    mesh.positions[probe] = p;
+    std::vector<Tri> added;
+    Box3 box;
+    for (int f : faces) {
+      const Tri& t = boundary.face(f);
+      for (int k = 0; k < 3; ++k)
+        if (t[k] == a || t[k] == b) {
+          Tri half = t;
+          half[k] = probe;  // the half that keeps the other end of ab
+          added.push_back(half);
+        }
+      for (int u : t) box.extend(mesh.positions[u]);
+    }
+    box.extend(p);
+    if (std::any_of(changed.begin(), changed.end(), [&](const Box3& c) { return c.overlaps(box); })) continue;
+    if (!guard.replacement_keeps_boundary_embedded(faces, added)) continue;
+    if (!split_edge(mesh, a, b, p).applied) continue;
+    changed.push_back(box);
+    ++splits;
+  }
+  return splits;
+}
+}  // namespace
+
+ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, Smoother& smoother,
+                              const ReachTargetOptions& o) {
+  ReachTargetStats stats;
+  for (int round = 0; round < o.rounds; ++round) {
+    MoveStats moved = project_boundary_onto_target(mesh, guard, closest, o.pull);
+    long long splits = 0;
+    if (o.face_distance > 0) {
+      splits = split_edges_onto_target(mesh, guard, closest,
+                                       edges_of_far_faces(mesh, guard.boundary(), closest, o.face_distance), o.pull);
+      mesh.compact();  // drops the probe vertex too
+      guard.rebuild();
+    }
+    stats.pulls += moved;
+    stats.face_splits += splits;
+    if (moved.accepted + moved.bisected == 0 && splits == 0) break;
+    smoother.smooth(mesh, guard);
+  }
+  return stats;
+}
+
+}  // namespace advol

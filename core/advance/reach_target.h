@@ -1,0 +1,36 @@
+#pragma once
+// The end of a run that left part of M's boundary short of T: vertices frozen away from T (T's
+// creases or thin parts held their umbrella back) and faces whose corners are on T but whose middle
+// is not (the mouth of a part thinner than l, capped by a face). Both set the run's Hausdorff
+// distance and its "stalled" verdict (measured at l = 2%: bone, duck, foot stall on 1-3 vertices
+// 0.3-0.5 l from T; hand_olivier, camile_hand on 2-5 such faces).
+//
+// Each round: every vertex farther than the pull's min_distance from T is pulled toward its closest
+// point of T under the pull's quality floor (core/advance/boundary_projection.h); then, if asked,
+// every boundary face whose centroid is farther than face_distance from T has its longest edge split
+// at the midpoint and the new vertex is pulled the same way; then a smoother pass. Rounds stop when
+// nothing moved. Runs after the last refinement: refining after a pull split the edges it stretched
+// into flat tets that no later round removed (fandisk, l = 2%: min SJ 0.21 -> 0.12).
+#include "core/advance/boundary_projection.h"
+#include "core/advance/move_guard.h"
+#include "core/interfaces/mesh_strategies.h"
+#include "core/interfaces/target_queries.h"
+#include "core/mesh/tet_mesh.h"
+
+namespace advol {
+
+struct ReachTargetOptions {
+  BoundaryProjection pull;      // which vertices, and the quality floor
+  double face_distance = 0;     // absolute; faces whose centroid is farther get split (0: never)
+  int rounds = 5;
+};
+
+struct ReachTargetStats {
+  MoveStats pulls;
+  long long face_splits = 0;
+};
+
+ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, Smoother& smoother,
+                              const ReachTargetOptions& options);
+
+}  // namespace advol
