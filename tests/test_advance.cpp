@@ -4,12 +4,14 @@
 #include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
 #include "core/advance/boundary_projection.h"
+#include "core/advance/final_peel.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
 #include "core/quality/mesh_quality.h"
 #include "core/quality/tet_quality.h"
 #include "core/validate/self_intersections.h"
 #include "mesh_builders.h"
+#include "mesh_checks.h"
 #include "strategies/start/icosphere_start.h"
 #include "strategies/start/single_tet_start.h"
 
@@ -341,5 +343,34 @@ TEST_CASE("reaching T at the end splits faces whose middle is away from T, with 
     CHECK(none.pulls.accepted + none.pulls.bisected == 0);
     CHECK(fresh.num_live_tets() == tets);
     CHECK(fresh.positions == positions);
+  }
+}
+
+TEST_CASE("the final peel removes a flat boundary tet only where the faces it exposes stay near T", "[advance]") {
+  FakeTarget target;
+  // The upper tet is flat (its apex 1e-4 above the shared face) and has three boundary faces.
+  TetMesh m = test::two_tets_sharing_face(Vec3(0.3, 0.3, -1), Vec3(0.3, 0.3, 1e-4));
+  const double lower_volume = std::max(m.signed_volume(0), m.signed_volume(1));  // the tet that stays
+  SECTION("peeled when T runs through the exposed face") {
+    target.distance = [](const Vec3& p) { return std::abs(p.z()); };
+    const BoundaryPeelStats s = peel_flat_tets_near_target(m, target, 0.2, 0.01);
+    CHECK(s.candidates == 1);
+    CHECK(s.peeled == 1);
+    m.compact();
+    test::require_valid(m, lower_volume);
+    CHECK(m.num_live_tets() == 1);
+  }
+  SECTION("kept when the exposed face is away from T") {
+    target.distance = [](const Vec3& p) { return std::abs(p.z() - 0.5); };
+    const BoundaryPeelStats s = peel_flat_tets_near_target(m, target, 0.2, 0.01);
+    CHECK(s.candidates == 1);
+    CHECK(s.peeled == 0);
+    CHECK(m.num_live_tets() == 2);
+  }
+  SECTION("kept when it is not flat") {
+    target.distance = [](const Vec3& p) { return std::abs(p.z()); };
+    const BoundaryPeelStats s = peel_flat_tets_near_target(m, target, 1e-6, 0.01);
+    CHECK(s.candidates == 0);
+    CHECK(m.num_live_tets() == 2);
   }
 }

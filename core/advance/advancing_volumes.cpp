@@ -214,6 +214,10 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.frozen_pulls += s.pulls;
     result.far_face_splits += s.face_splits;
   }
+  if (o.final_peel_below_sj > 0) {
+    result.final_peels = peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
+    mesh.compact();
+  }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex
   // is then on T but the faces capping the mouth are not. Either way, say so.

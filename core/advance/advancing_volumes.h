@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/advance/boundary_needles.h"
+#include "core/advance/final_peel.h"
 #include "core/advance/fronts.h"
 #include "core/advance/reach_target.h"
 #include "core/advance/boundary_projection.h"
@@ -57,6 +58,9 @@ struct AdvanceOptions {
   // With the pull: boundary faces whose centroid stays farther than the chord distance from T get
   // their longest edge split and the new vertex pulled (core/advance/reach_target.h).
   bool split_far_faces = false;
+  // Last of all, flat tets with two or three boundary faces under this scaled Jacobian are peeled
+  // where the boundary stays near T (core/advance/final_peel.h). 0 = off (thesis).
+  double final_peel_below_sj = 0;
   GuardOptions guard;
 };
 
@@ -97,6 +101,7 @@ struct AdvanceResult {
   NeedleCollapseStats needle_collapses;  // summed over the final rounds
   MoveStats frozen_pulls;                // summed over the end of the run
   long long far_face_splits = 0;
+  long long final_peels = 0;
   double seconds = 0;
 };
 

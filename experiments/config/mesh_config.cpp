@@ -47,6 +47,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.frozen_pull_min_sj = adv.number("frozen_pull_min_sj", c.frozen_pull_min_sj, 0.0, 1.0);
   c.frozen_pull_min_dihedral = adv.number("frozen_pull_min_dihedral", c.frozen_pull_min_dihedral, 0.0, 70.0);
   c.split_far_faces = adv.boolean("split_far_faces", c.split_far_faces);
+  c.final_peel_below_sj = adv.number("final_peel_below_sj", c.final_peel_below_sj, 0.0, 1.0);
   adv.finish();
 
   JsonOptions lim(in.object("limits"), "limits");

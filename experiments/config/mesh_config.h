@@ -32,6 +32,7 @@ struct MeshConfig {
   double frozen_pull_min_sj = 0;        // pull vertices frozen short of T onto it, stars kept at this SJ; 0: off (thesis)
   double frozen_pull_min_dihedral = 0;  // ... and at this dihedral angle, degrees
   bool split_far_faces = false;         // with the pull: split faces whose middle stays away from T
+  double final_peel_below_sj = 0;       // last: peel flat two- and three-face boundary tets near T; 0: off (thesis)
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

@@ -132,6 +132,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
   o.split_far_faces = config.split_far_faces;
+  o.final_peel_below_sj = config.final_peel_below_sj;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
@@ -195,6 +196,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"projection_moves", {{"accepted", result.projection_moves.accepted}, {"bisected", result.projection_moves.bisected},
                             {"undone", result.projection_moves.undone}}},
       {"far_face_splits", result.far_face_splits},
+      {"final_peels", result.final_peels},
       {"frozen_pulls", {{"accepted", result.frozen_pulls.accepted}, {"bisected", result.frozen_pulls.bisected},
                         {"undone", result.frozen_pulls.undone}}},
   };
