@@ -629,3 +629,15 @@ TEST_CASE("longest-edge bisection of part of a ball keeps it valid and never len
   TetMesh n = tet_ball(1);
   CHECK(longest_edge_bisection(n, l, none).splits == 0);
 }
+
+TEST_CASE("tets_around_edge counts an edge's shell by walking neighbours, and says when it is open", "[ops]") {
+  const TetMesh closed = test::octahedron_four_tets();  // four tets around the interior axis 0-1
+  for (int t = 0; t < closed.tet_slots(); ++t) {
+    CHECK(tets_around_edge(closed, t, 0, 1, 10) == 4);
+    CHECK(tets_around_edge(closed, t, 0, 1, 3) == 4);  // limit 3 passed: stops at limit + 1
+  }
+  const Tet& first = closed.tets[0];
+  int a = -1, b = -1;  // a boundary edge of the first tet: the ring vertices it holds
+  for (int u : first) if (u != 0 && u != 1) (a < 0 ? a : b) = u;
+  CHECK(tets_around_edge(closed, 0, a, b, 10) == -1);
+}

@@ -31,6 +31,24 @@ bool face_exists(const TetMesh& mesh, int a, int b, int c) {
   return false;
 }
 
+int tets_around_edge(const TetMesh& mesh, int t, int a, int b, int limit) {
+  // `exit` is the vertex of `current` opposite the face the walk leaves by; that face holds a, b and
+  // the tet's other vertex, which the next tet shares and leaves opposite to in turn.
+  auto other = [&](int tet, int not_this) {
+    for (int u : mesh.tets[tet]) if (u != a && u != b && u != not_this) return u;
+    return -1;
+  };
+  int current = t, exit = other(t, -1), count = 1;
+  while (true) {
+    const int next = mesh.neighbours[current][mesh.local_index(current, exit)];
+    if (next == kNoTet) return -1;
+    if (next == t) return count;
+    if (++count > limit) return count;
+    exit = other(current, exit);
+    current = next;
+  }
+}
+
 EdgeRing edge_ring(const TetMesh& mesh, int a, int b) {
   EdgeRing r;
   if (!valid_vertex(mesh, a) || !valid_vertex(mesh, b) || a == b) return r;

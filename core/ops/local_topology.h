@@ -20,6 +20,11 @@ struct EdgeRing {
 };
 EdgeRing edge_ring(const TetMesh& mesh, int a, int b);
 
+// How many tets surround edge ab, walking face neighbours from tet t (which holds a and b) without
+// building a star: the count if the walk closes, -1 if it reaches the boundary, or limit + 1 as soon
+// as it passes `limit`. A cheap filter before edge_ring for callers that need only small closed rings.
+int tets_around_edge(const TetMesh& mesh, int t, int a, int b, int limit);
+
 bool valid_vertex(const TetMesh& mesh, int v);
 bool edge_exists(const TetMesh& mesh, int a, int b);
 bool face_exists(const TetMesh& mesh, int a, int b, int c);

@@ -31,6 +31,8 @@ bool improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipS
   const Tet v = m.tets[t];
   for (const auto& e : kTetEdge) {
     const int a = v[e[0]], b = v[e[1]];
+    const int around = tets_around_edge(m, t, a, b, 4);  // only 3- and 4-tet closed rings flip here
+    if (around != 3 && around != 4) continue;
     const EdgeRing r = edge_ring(m, a, b);
     if (!r.ok || !r.closed) continue;
     const double before = min_shape(m, r.tets);
