@@ -8,38 +8,43 @@
 namespace advol {
 namespace {
 
-// The star's worst tet with v at p (the other vertices where they are): scaled Jacobian and dihedral.
-struct StarWorst {
+// Scaled Jacobian and smallest dihedral angle of each tet of v's star with v at p.
+struct TetShape {
   double scaled_jacobian = 1, dihedral_deg = 180;
 };
 
-StarWorst star_worst(const TetMesh& mesh, int v, const Vec3& p, const std::vector<int>& star, bool dihedrals) {
-  StarWorst worst;
-  for (int t : star) {
+std::vector<TetShape> star_shapes(const TetMesh& mesh, int v, const Vec3& p, const std::vector<int>& star, bool dihedrals) {
+  std::vector<TetShape> shapes(star.size());
+  for (size_t i = 0; i < star.size(); ++i) {
     Vec3 x[4];
-    for (int k = 0; k < 4; ++k) x[k] = mesh.tets[t][k] == v ? p : mesh.positions[mesh.tets[t][k]];
-    worst.scaled_jacobian = std::min(worst.scaled_jacobian, tet_scaled_jacobian(x[0], x[1], x[2], x[3]));
+    for (int k = 0; k < 4; ++k) x[k] = mesh.tets[star[i]][k] == v ? p : mesh.positions[mesh.tets[star[i]][k]];
+    shapes[i].scaled_jacobian = tet_scaled_jacobian(x[0], x[1], x[2], x[3]);
     if (dihedrals)
-      for (double a : tet_dihedral_angles_deg(x[0], x[1], x[2], x[3])) worst.dihedral_deg = std::min(worst.dihedral_deg, a);
+      for (double a : tet_dihedral_angles_deg(x[0], x[1], x[2], x[3])) shapes[i].dihedral_deg = std::min(shapes[i].dihedral_deg, a);
   }
-  return worst;
+  return shapes;
 }
 
-// Moves v toward p, halving, while its star keeps the floor; records the outcome.
+// Moves v toward p, halving, while no tet of its star falls under the floors, or under its own shape
+// where it was under them already; records the outcome.
 void move_keeping_quality(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& o,
                           MoveStats& stats) {
   const std::vector<int> star = mesh.vertex_star(v);
   const Vec3 from = mesh.positions[v];
   const bool dihedrals = o.min_dihedral_deg > 0;
-  const StarWorst now = star_worst(mesh, v, from, star, dihedrals);
-  const double sj_floor = std::min(o.min_scaled_jacobian, now.scaled_jacobian);
-  const double dihedral_floor = std::min(o.min_dihedral_deg, now.dihedral_deg);
+  const std::vector<TetShape> now = star_shapes(mesh, v, from, star, dihedrals);
+  auto keeps_floor = [&](const std::vector<TetShape>& at) {
+    for (size_t i = 0; i < at.size(); ++i) {
+      if (at[i].scaled_jacobian < std::min(o.min_scaled_jacobian, now[i].scaled_jacobian)) return false;
+      if (dihedrals && at[i].dihedral_deg < std::min(o.min_dihedral_deg, now[i].dihedral_deg)) return false;
+    }
+    return true;
+  };
   double fraction = 1;
   for (int k = 0; k <= o.max_halvings; ++k, fraction *= 0.5) {
     const Vec3 q = from + fraction * (p - from);
     if (q == from) break;
-    const StarWorst at_q = star_worst(mesh, v, q, star, dihedrals);  // the cheap test first
-    if (at_q.scaled_jacobian < sj_floor || (dihedrals && at_q.dihedral_deg < dihedral_floor)) continue;
+    if (!keeps_floor(star_shapes(mesh, v, q, star, dihedrals))) continue;  // the cheap test first
     if (guard.place(v, q, TargetCheck::kNone)) {
       ++(k == 0 ? stats.accepted : stats.bisected);
       return;

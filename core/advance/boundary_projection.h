@@ -9,11 +9,11 @@
 // stop with 1-18 of them 0.3-0.8 l from T (bone 3, duck 3, femur 15), and they alone set the run's
 // Hausdorff distance and its "stalled" verdict.
 //
-// Quality floor: every tet of the vertex's star must keep a scaled Jacobian of at least
-// min_scaled_jacobian and a dihedral angle of at least min_dihedral_deg, or no worse than the star's
-// worst before the move; the full move is tried first, then half, a quarter, ... of it. Without a
-// floor a projection only keeps tets positive, and one across a crease of T flattens the tets behind
-// the vertex. With both floors 0 the move is the guard's own bisecting move (the thesis's projection).
+// Quality floor: no tet of the vertex's star may fall under a scaled Jacobian of min_scaled_jacobian
+// or a dihedral angle of min_dihedral_deg, or, if it was under them already, under its own shape
+// before the move; the full move is tried first, then half, a quarter, ... of it. Without a floor a
+// projection only keeps tets positive, and one across a crease of T flattens the tets behind the
+// vertex. With both floors 0 the move is the guard's own bisecting move (the thesis's projection).
 #include <limits>
 
 #include "core/advance/move_guard.h"

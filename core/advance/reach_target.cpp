@@ -87,6 +87,55 @@ long long split_edges_onto_target(TetMesh& mesh, const MoveGuard& guard, const C
   }
   return splits;
 }
+
+// Scaled Jacobian and smallest dihedral angle of tet t with the vertices at `positions`.
+struct Shape {
+  double scaled_jacobian, dihedral_deg;
+};
+
+Shape tet_shape(const TetMesh& mesh, int t, const std::vector<Vec3>& positions) {
+  const Tet& v = mesh.tets[t];
+  const Vec3 &a = positions[v[0]], &b = positions[v[1]], &c = positions[v[2]], &d = positions[v[3]];
+  double dihedral = 180;
+  for (double angle : tet_dihedral_angles_deg(a, b, c, d)) dihedral = std::min(dihedral, angle);
+  return {tet_scaled_jacobian(a, b, c, d), dihedral};
+}
+
+// A smoother pass under the pull's rule: no tet may fall under the floors, or under its own shape
+// where it was under them already. Why: the smoother lowers a star's energy, not its worst tet, and
+// unchecked it undid the floors here (bird, l = 2%: min SJ 0.238 -> 0.186; mouse 0.174 -> 0.129).
+// The vertices of an offending tet go back where they were (guarded); if some tet still offends, the
+// whole pass is undone, which is always valid: the tets are the same and the positions are those of
+// the valid mesh before the pass.
+void smooth_keeping_floor(TetMesh& mesh, MoveGuard& guard, Smoother& smoother, const BoundaryProjection& floor) {
+  const std::vector<Vec3> before = mesh.positions;
+  std::vector<Shape> was(mesh.tet_slots(), Shape{1, 180});
+  for (int t = 0; t < mesh.tet_slots(); ++t)
+    if (mesh.alive(t)) was[t] = tet_shape(mesh, t, before);
+  smoother.smooth(mesh, guard);
+  auto offending = [&] {
+    std::vector<int> out;
+    for (int t = 0; t < mesh.tet_slots(); ++t) {
+      if (!mesh.alive(t)) continue;
+      const Shape now = tet_shape(mesh, t, mesh.positions);
+      if (now.scaled_jacobian < std::min(floor.min_scaled_jacobian, was[t].scaled_jacobian) ||
+          now.dihedral_deg < std::min(floor.min_dihedral_deg, was[t].dihedral_deg))
+        out.push_back(t);
+    }
+    return out;
+  };
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const std::vector<int> bad = offending();
+    if (bad.empty()) return;
+    for (int t : bad)
+      for (int u : mesh.tets[t])
+        if (mesh.positions[u] != before[u]) guard.place(u, before[u], TargetCheck::kNone);
+  }
+  if (offending().empty()) return;
+  mesh.positions = before;
+  guard.rebuild();
+}
+
 }  // namespace
 
 ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, Smoother& smoother,
@@ -104,7 +153,7 @@ ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPoin
     stats.pulls += moved;
     stats.face_splits += splits;
     if (moved.accepted + moved.bisected == 0 && splits == 0) break;
-    smoother.smooth(mesh, guard);
+    smooth_keeping_floor(mesh, guard, smoother, o.pull);
   }
   return stats;
 }
