@@ -6,11 +6,11 @@
 #include <string>
 
 #include "core/advance/boundary_needles.h"
+#include "core/advance/boundary_projection.h"
 #include "core/advance/final_peel.h"
 #include "core/advance/fronts.h"
-#include "core/advance/reach_target.h"
-#include "core/advance/boundary_projection.h"
 #include "core/advance/move_guard.h"
+#include "core/advance/reach_target.h"
 #include "core/interfaces/mesh_strategies.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
@@ -56,7 +56,7 @@ struct AdvanceOptions {
   double frozen_pull_min_scaled_jacobian = 0;
   double frozen_pull_min_dihedral_deg = 0;
   // With the pull: boundary faces whose centroid stays farther than the chord distance from T get
-  // their longest edge split and the new vertex pulled (core/advance/reach_target.h).
+  // their longest edge split at T, under the same floors (core/advance/reach_target.h).
   bool split_far_faces = false;
   // Last of all, flat tets with two or three boundary faces under this scaled Jacobian are peeled
   // where the boundary stays near T (core/advance/final_peel.h). 0 = off (thesis).

@@ -34,8 +34,17 @@ struct BoundaryProjection {
 MoveStats project_boundary_onto_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                        const BoundaryProjection& options);
 
-// The same for one boundary vertex, whatever its distance (the distance band is not applied).
-void project_vertex_onto_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, int v,
-                                const BoundaryProjection& options, MoveStats& stats);
+// What the floors look at in one tet: its scaled Jacobian and smallest dihedral angle (the angle
+// only when there is a dihedral floor; 180 otherwise).
+struct FloorShape {
+  double scaled_jacobian = 1, min_dihedral_deg = 180;
+};
+
+// Tet t's FloorShape with vertex v at p (v = -1, or v not in t: the tet as it is).
+FloorShape floor_shape(const TetMesh& mesh, int t, int v, const Vec3& p, const BoundaryProjection& floors);
+
+// The floor rule: `after` is under neither floor, or no worse than `before` where `before` was under
+// it already. With a default (perfect) `before` the floors are absolute.
+bool keeps_floor(const FloorShape& before, const FloorShape& after, const BoundaryProjection& floors);
 
 }  // namespace advol

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/ops/edge_split.h"
-#include "core/quality/tet_quality.h"
 
 namespace advol {
 namespace {
@@ -31,19 +30,12 @@ std::set<std::pair<int, int>> edges_of_far_faces(const TetMesh& mesh, const Boun
   return edges;
 }
 
-
 // Every tet the split of ab at p would make (each tet of ab's shell with b, then a, replaced by p)
 // keeps the floors (absolute here: the new tets replace tets that may be better).
-bool split_keeps_floor(const TetMesh& mesh, int a, int b, const Vec3& p, const BoundaryProjection& floor) {
+bool split_keeps_floor(const TetMesh& mesh, int a, int b, const Vec3& p, const BoundaryProjection& floors) {
   for (int t : mesh.edge_shell(a, b))
-    for (int replaced : {b, a}) {
-      Vec3 x[4];
-      for (int k = 0; k < 4; ++k) x[k] = mesh.tets[t][k] == replaced ? p : mesh.positions[mesh.tets[t][k]];
-      if (tet_scaled_jacobian(x[0], x[1], x[2], x[3]) < floor.min_scaled_jacobian) return false;
-      if (floor.min_dihedral_deg > 0)
-        for (double angle : tet_dihedral_angles_deg(x[0], x[1], x[2], x[3]))
-          if (angle < floor.min_dihedral_deg) return false;
-    }
+    for (int replaced : {b, a})
+      if (!keeps_floor(FloorShape{}, floor_shape(mesh, t, replaced, p, floors), floors)) return false;
   return true;
 }
 
@@ -88,40 +80,22 @@ long long split_edges_onto_target(TetMesh& mesh, const MoveGuard& guard, const C
   return splits;
 }
 
-// Scaled Jacobian and smallest dihedral angle of tet t with the vertices at `positions`.
-struct Shape {
-  double scaled_jacobian, dihedral_deg;
-};
-
-Shape tet_shape(const TetMesh& mesh, int t, const std::vector<Vec3>& positions) {
-  const Tet& v = mesh.tets[t];
-  const Vec3 &a = positions[v[0]], &b = positions[v[1]], &c = positions[v[2]], &d = positions[v[3]];
-  double dihedral = 180;
-  for (double angle : tet_dihedral_angles_deg(a, b, c, d)) dihedral = std::min(dihedral, angle);
-  return {tet_scaled_jacobian(a, b, c, d), dihedral};
-}
-
 // A smoother pass under the pull's rule: no tet may fall under the floors, or under its own shape
 // where it was under them already. Why: the smoother lowers a star's energy, not its worst tet, and
 // unchecked it undid the floors here (bird, l = 2%: min SJ 0.238 -> 0.186; mouse 0.174 -> 0.129).
 // The vertices of an offending tet go back where they were (guarded); if some tet still offends, the
 // whole pass is undone, which is always valid: the tets are the same and the positions are those of
 // the valid mesh before the pass.
-void smooth_keeping_floor(TetMesh& mesh, MoveGuard& guard, Smoother& smoother, const BoundaryProjection& floor) {
+void smooth_keeping_floor(TetMesh& mesh, MoveGuard& guard, Smoother& smoother, const BoundaryProjection& floors) {
   const std::vector<Vec3> before = mesh.positions;
-  std::vector<Shape> was(mesh.tet_slots(), Shape{1, 180});
+  std::vector<FloorShape> was(mesh.tet_slots());
   for (int t = 0; t < mesh.tet_slots(); ++t)
-    if (mesh.alive(t)) was[t] = tet_shape(mesh, t, before);
+    if (mesh.alive(t)) was[t] = floor_shape(mesh, t, -1, Vec3::Zero(), floors);
   smoother.smooth(mesh, guard);
   auto offending = [&] {
     std::vector<int> out;
-    for (int t = 0; t < mesh.tet_slots(); ++t) {
-      if (!mesh.alive(t)) continue;
-      const Shape now = tet_shape(mesh, t, mesh.positions);
-      if (now.scaled_jacobian < std::min(floor.min_scaled_jacobian, was[t].scaled_jacobian) ||
-          now.dihedral_deg < std::min(floor.min_dihedral_deg, was[t].dihedral_deg))
-        out.push_back(t);
-    }
+    for (int t = 0; t < mesh.tet_slots(); ++t)
+      if (mesh.alive(t) && !keeps_floor(was[t], floor_shape(mesh, t, -1, Vec3::Zero(), floors), floors)) out.push_back(t);
     return out;
   };
   for (int attempt = 0; attempt < 3; ++attempt) {

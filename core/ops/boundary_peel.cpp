@@ -65,7 +65,8 @@ bool peel_boundary_tet(TetMesh& mesh, int t) {
   return true;
 }
 
-BoundaryPeelStats peel_flat_boundary_tets(TetMesh& mesh, double max_scaled_jacobian, int max_passes) {
+BoundaryPeelStats peel_flat_boundary_tets(TetMesh& mesh, double max_scaled_jacobian, int max_passes,
+                                          const std::function<bool(const TetMesh&, int)>& may_peel) {
   BoundaryPeelStats s;
   for (int pass = 0; pass < max_passes; ++pass) {
     std::vector<int> flat;
@@ -81,6 +82,7 @@ BoundaryPeelStats peel_flat_boundary_tets(TetMesh& mesh, double max_scaled_jacob
     s.candidates += static_cast<long long>(flat.size());
     long long peeled = 0;
     for (int t : flat) {
+      if (may_peel && !may_peel(mesh, t)) continue;
       if (peel_boundary_tet(mesh, t)) ++peeled;
       else ++s.refused_topology;
     }

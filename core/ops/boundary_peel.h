@@ -10,6 +10,8 @@
 // edge would carry four boundary faces). Tets with four boundary faces (a lone tet) are kept.
 // Attributes of the dead slot are left as they were; compact() drops the slot and a vertex left
 // without tets.
+#include <functional>
+
 #include "core/mesh/tet_mesh.h"
 
 namespace advol {
@@ -25,7 +27,9 @@ struct BoundaryPeelStats {
 bool peel_boundary_tet(TetMesh& mesh, int t);
 
 // Peels, until none is left (at most max_passes rounds), every tet with two or three boundary faces
-// whose scaled Jacobian is below max_scaled_jacobian.
-BoundaryPeelStats peel_flat_boundary_tets(TetMesh& mesh, double max_scaled_jacobian, int max_passes = 5);
+// whose scaled Jacobian is below max_scaled_jacobian and, if given, for which may_peel(mesh, t) holds
+// (a candidate it rejects is left alone and not counted as refused).
+BoundaryPeelStats peel_flat_boundary_tets(TetMesh& mesh, double max_scaled_jacobian, int max_passes = 5,
+                                          const std::function<bool(const TetMesh&, int)>& may_peel = {});
 
 }  // namespace advol
