@@ -67,6 +67,14 @@ bool triangles_sharing_vertex_intersect(const Vec3& shared, const Vec3& a1, cons
   // A∩B is convex and contains the shared vertex s. If it holds another point, one of the two
   // edges opposite s reaches into the other triangle (coplanar or not), and conversely.
   const P S = pt(shared), A1 = pt(a1), A2 = pt(a2), B1 = pt(b1), B2 = pt(b2);
+  // Fast exit, exact: if b1 and b2 lie strictly on one side of A's plane, every point of B but s is
+  // off that plane, so A∩B = {s} (and the same with the roles swapped). Neighbouring faces of a
+  // boundary umbrella almost always pass it; the two segment tests are the slow path.
+  auto one_side = [](const P& s, const P& p1, const P& p2, const P& q1, const P& q2) {
+    const CGAL::Orientation o = CGAL::orientation(s, p1, p2, q1);
+    return o != CGAL::COPLANAR && o == CGAL::orientation(s, p1, p2, q2);
+  };
+  if (one_side(S, A1, A2, B1, B2) || one_side(S, B1, B2, A1, A2)) return false;
   return segment_hits(A1, A2, S, B1, B2) || segment_hits(B1, B2, S, A1, A2);
 }
 
