@@ -5,6 +5,7 @@
 #include "strategies/refinement/split_collapse_refinement.h"
 #include "strategies/refinement/no_refinement.h"
 #include "strategies/refinement/thesis_red_refinement.h"
+#include "strategies/sizing/thickness_sizing.h"
 #include "strategies/smoothing/laplacian_smoother.h"
 #include "strategies/smoothing/quality_smoother.h"
 #include "strategies/start/icosphere_start.h"
@@ -58,6 +59,8 @@ const std::vector<StrategyInfo>& known_strategies() {
       {"refinement", "longest_edge", "longest-edge bisection of every tet with an edge > l"},
       {"refinement", "split_collapse", "edges > 4/3 l bisected, edges < 4/5 l collapsed, quality flips"},
       {"refinement", "none", "no refinement"},
+      {"sizing", "uniform", "the target edge length l everywhere"},
+      {"sizing", "thickness", "l shrunk where T is thin: inward-ray thickness / cells_across, graded"},
   };
   return list;
 }
@@ -133,6 +136,25 @@ Made<DistanceField> make_distance_field(const nlohmann::json& spec, const TriMes
   return {std::make_unique<OpenVdbDistanceField>(target, o), with_name(name, field_options_json(o))};
 }
 
+nlohmann::json resolved_sizing_spec(const nlohmann::json& spec) {
+  JsonOptions in(spec, "sizing");
+  const std::string name = spec_name("sizing", spec, in);
+  nlohmann::json options = nlohmann::json::object();
+  if (name == "thickness") options = ThicknessSizingOptions::read(in).to_json();
+  in.finish();
+  return with_name(name, options);
+}
+
+Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays, double l) {
+  const nlohmann::json resolved = resolved_sizing_spec(spec);
+  if (resolved["name"] != "thickness") return {nullptr, resolved};
+  JsonOptions in(resolved, "sizing");
+  in.string("name", "");
+  const auto o = ThicknessSizingOptions::read(in);
+  in.finish();
+  return {std::make_unique<ThicknessSizing>(target, rays, l, o), resolved};
+}
+
 ExactTargetQueries make_target_queries(const nlohmann::json& spec, const TriMesh& target) {
   JsonOptions in(spec, "target_queries");
   const std::string name = spec_name("target_queries", spec, in);
@@ -142,6 +164,7 @@ ExactTargetQueries make_target_queries(const nlohmann::json& spec, const TriMesh
 }
 
 void validate_strategy_spec(const std::string& family, const nlohmann::json& spec) {
+  if (family == "sizing") { resolved_sizing_spec(spec); return; }
   if (family == "start_shape") { make_start_shape(spec); return; }
   if (family == "smoother") { make_smoother(spec); return; }
   if (family == "refinement") { make_refinement(spec); return; }

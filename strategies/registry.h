@@ -15,7 +15,7 @@
 namespace advol {
 
 struct StrategyInfo {
-  std::string family;  // distance_field, target_queries, start_shape, smoother, refinement
+  std::string family;  // distance_field, target_queries, start_shape, smoother, refinement, sizing
   std::string name;
   std::string description;
 };
@@ -38,6 +38,10 @@ Made<StartShape> make_start_shape(const nlohmann::json& spec);
 Made<Smoother> make_smoother(const nlohmann::json& spec);
 Made<RefinementPolicy> make_refinement(const nlohmann::json& spec);
 Made<DistanceField> make_distance_field(const nlohmann::json& spec, const TriMesh& target);
+// The sizing spec with every option filled in (for the resolved config).
+nlohmann::json resolved_sizing_spec(const nlohmann::json& spec);
+// "uniform" gives no strategy (the global l everywhere); `l` is the absolute target edge length.
+Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays, double l);
 
 // Exact closest points and raycasts on T (one object serves both).
 struct ExactTargetQueries {

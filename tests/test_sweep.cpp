@@ -378,7 +378,7 @@ TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells,
   CHECK(slurp(dir.file("log.txt")).find("2 done, 0 to run") != std::string::npos);
 }
 
-TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoother on the 14 developer models", "[sweep]") {
+TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoother on the 14 developer models, every sizing on the 35", "[sweep]") {
   const std::string beside_repo = fs::weakly_canonical(test::source_path("../shared/data")).string();
   if (fs::weakly_canonical(test::shared_data()).string() != beside_repo) {
     WARN("shared data is not beside the repository: the sweeps' relative globs cannot be checked");
@@ -407,6 +407,15 @@ TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoo
   for (const auto& c : smoothers.cells) refinements.insert(c.config["refinement"]["name"].get<std::string>());
   CHECK(refinements == std::set<std::string>{"longest_edge", "split_collapse"});
   CHECK(smoothers.cells.size() == 14 * registered.size() * refinements.size());
+
+  const Sweep sizing = load_sweep(test::source_path("configs/sweeps/sizing.json"));
+  std::set<std::string> sizings;
+  for (const auto& c : sizing.cells) sizings.insert(c.config["sizing"]["name"].get<std::string>());
+  std::set<std::string> known_sizings;
+  for (const auto& s : known_strategies())
+    if (s.family == "sizing") known_sizings.insert(s.name);
+  CHECK(sizings == known_sizings);  // every sizing strategy side by side
+  CHECK(sizing.cells.size() == 35 * known_sizings.size());
 }
 
 TEST_CASE("advol report draws curves, histograms and cut-aways from a finished sweep", "[report]") {

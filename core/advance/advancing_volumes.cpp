@@ -25,6 +25,8 @@ double mean_boundary_edge(const TetMesh& mesh, const BoundaryIndex& boundary, in
 MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std::vector<int>>& fronts,
                          const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
   MoveStats stats;
+  // Where the local target length is shorter, so is the longest step.
+  const std::vector<double>* scale = mesh.vertex_attributes.find(kSizeScaleAttribute);
   for (const auto& front : fronts) {
     // Directions and steps are taken from the front as it stands before any of its vertices moves:
     // normals recomputed after each neighbour's move would feed back and wrinkle the front.
@@ -33,7 +35,7 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       const int v = front[k];
       const Vec3 n = boundary_vertex_normal(mesh, guard.boundary(), v);
       double step = o.speed_factor * activity[v].distance;
-      if (o.max_step > 0) step = std::min(step, o.max_step);
+      if (o.max_step > 0) step = std::min(step, o.max_step * (scale ? EdgeSizing(1.0, scale).at_vertex(v) : 1.0));
       if (o.max_step_local > 0) step = std::min(step, o.max_step_local * mean_boundary_edge(mesh, guard.boundary(), v));
       destination[k] = mesh.positions[v] + step * n;
     }
@@ -52,6 +54,13 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
     }
   }
   return stats;
+}
+
+// Lowers every vertex's local length to the sizing field's value where the vertex now is.
+void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
+  std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (mesh.vertex_tet[v] != kNoTet) scale[v] = std::min(scale[v], sizing.scale_at(mesh.positions[v]));
 }
 
 }  // namespace
@@ -80,8 +89,10 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     if (const std::vector<double>* was_active = mesh.vertex_attributes.find("active");
         was_active && o.reactivation_factor > 1) {
       const double reactivation_distance = o.reactivation_factor * o.inactive_threshold;
+      const EdgeSizing local(1.0, mesh);  // d is scaled by the local length (classify_activity)
       for (int v : guard.boundary().boundary_vertices())
-        if (activity[v].active && (*was_active)[v] == 0 && activity[v].distance <= reactivation_distance)
+        if (activity[v].active && (*was_active)[v] == 0 &&
+            activity[v].distance <= reactivation_distance * local.at_vertex(v))
           activity[v].active = activity[v].by_ray = false;
     }
     if (o.freeze_after_stalled_iterations > 0) {
@@ -141,6 +152,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     rep.seconds.smooth = since(t);
 
     t = Clock::now();
+    if (in.sizing) apply_sizing(mesh, *in.sizing);
     rep.refine = in.refinement.refine(mesh, o.target_edge_length);
     mesh.compact();
     guard.rebuild();

@@ -114,6 +114,9 @@ struct AdvanceInputs {
   Smoother& smoother;
   Vec3 seed;
   double start_diagonal;        // bbox diagonal of the start shape
+  // Local target lengths inside T; null: l everywhere. Each iteration every vertex's "size_scale"
+  // drops to the field's value at its position (it never grows back: splits interpolate it).
+  const SizingField* sizing = nullptr;
 };
 
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& options,

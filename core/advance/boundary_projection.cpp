@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/ops/edge_sizing.h"
 #include "core/quality/tet_quality.h"
 
 namespace advol {
@@ -60,10 +61,12 @@ MoveStats project_boundary_onto_target(TetMesh& mesh, MoveGuard& guard, const Cl
                                        const BoundaryProjection& o) {
   MoveStats stats;
   const std::vector<int> verts = guard.boundary().boundary_vertices();
+  const EdgeSizing local(1.0, mesh);
   for (int v : verts) {
     const ClosestPoint c = closest.closest(mesh.positions[v]);
-    if (o.min_distance > 0 && c.distance <= o.min_distance) continue;
-    if (c.distance > o.max_distance) continue;
+    const double s = local.at_vertex(v);
+    if (o.min_distance > 0 && c.distance <= s * o.min_distance) continue;
+    if (c.distance > s * o.max_distance) continue;
     move_to(mesh, guard, v, c.point, o, stats);
   }
   return stats;

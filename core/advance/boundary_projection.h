@@ -3,7 +3,8 @@
 // far as the move guard and a quality floor allow. Crossing T by a chord is allowed: the faces are
 // chords of T.
 //
-// Which vertices: those whose distance to T lies in (min_distance, max_distance]. The thesis projects
+// Which vertices: those whose distance to T lies in (min_distance, max_distance], both times the
+// vertex's local length scale ("size_scale", core/ops/edge_sizing.h) where M has one. The thesis projects
 // the inactive ones (within a few d). advol can also pull the vertices the advance left frozen short
 // of T (T's creases or thin parts held their umbrella back): measured at l = 2%, most stalled runs
 // stop with 1-18 of them 0.3-0.8 l from T (bone 3, duck 3, femur 15), and they alone set the run's

@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/ops/edge_sizing.h"
+
 namespace advol {
 
 Vec3 boundary_vertex_normal(const TetMesh& mesh, const BoundaryIndex& boundary, int v) {
@@ -19,19 +21,23 @@ std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const Boundar
                                               const TargetQueries& target, const ActivityOptions& options) {
   std::vector<VertexActivity> activity(mesh.num_vertices());
   const auto& verts = boundary.boundary_vertices();
+  // Where the local target length is shorter (vertex attribute "size_scale"), so is d: a vertex a
+  // whole small tet away from T is not "at" T.
+  const EdgeSizing local(1.0, mesh);
   // Each vertex is independent: queries run in parallel, results land in fixed slots (deterministic).
   tbb::parallel_for(size_t(0), verts.size(), [&](size_t k) {
     const int v = verts[k];
     const Vec3& p = mesh.positions[v];
     VertexActivity& a = activity[v];
+    const double d = options.inactive_threshold * local.at_vertex(v);
     const double sampled = target.field.signed_distance(p);
-    if (sampled > options.inactive_threshold + options.field_tolerance) {
+    if (sampled > d + options.field_tolerance) {
       a.active = true;
       a.distance = sampled;
       return;
     }
     const double exact = target.closest.closest(p).distance;
-    if (exact > options.inactive_threshold) {
+    if (exact > d) {
       a.active = true;
       a.distance = exact;
       return;
@@ -40,7 +46,7 @@ std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const Boundar
     const Vec3 n = boundary_vertex_normal(mesh, boundary, v);
     if (n == Vec3::Zero()) return;
     const RayHit hit = target.rays.first_hit(p, n, std::numeric_limits<double>::infinity());
-    if (hit.hit && hit.distance > options.inactive_threshold) {
+    if (hit.hit && hit.distance > d) {
       a.active = true;
       a.by_ray = true;
       a.distance = hit.distance;

@@ -9,7 +9,7 @@
 namespace advol {
 
 struct ActivityOptions {
-  double inactive_threshold = 0;  // d, absolute length
+  double inactive_threshold = 0;  // d, absolute length (times the vertex's "size_scale" where M has one)
   double field_tolerance = 0;     // how far the sampled field may be off; below d + this, ask exactly
 };
 

@@ -40,6 +40,14 @@ struct MoveStats {
   }
 };
 
+// The local target edge length inside T, as a fraction in (0, 1] of the global one: refinement keeps
+// M's edges near scale_at(x) * l (vertex attribute "size_scale", core/ops/edge_sizing.h).
+class SizingField {
+ public:
+  virtual ~SizingField() = default;
+  virtual double scale_at(const Vec3& p) const = 0;
+};
+
 class ClosestPointQuery;
 
 // Moves vertices of M to improve shapes; every move goes through the guard.

@@ -30,6 +30,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.start_shape = strategy_spec(in, "start_shape", c.start_shape);
   c.smoother = strategy_spec(in, "smoother", c.smoother);
   c.refinement = strategy_spec(in, "refinement", c.refinement);
+  c.sizing = strategy_spec(in, "sizing", c.sizing);
 
   JsonOptions adv(in.object("advance"), "advance");
   c.speed_factor = adv.number("speed_factor", c.speed_factor, 1e-3, 1.0);
@@ -75,6 +76,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"start_shape", full("start_shape", start_shape)},
       {"smoother", full("smoother", smoother)},
       {"refinement", full("refinement", refinement)},
+      {"sizing", resolved_sizing_spec(sizing)},
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},
                    {"reactivation_factor", reactivation_factor},
@@ -84,7 +86,8 @@ nlohmann::json MeshConfig::resolved() const {
                    {"final_quality_passes", final_quality_passes},
                    {"needle_collapse_angle", needle_collapse_angle},
                    {"frozen_pull_min_sj", frozen_pull_min_sj},
-                   {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces}}},
+                   {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces},
+                   {"final_peel_below_sj", final_peel_below_sj}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
   };

@@ -16,6 +16,7 @@ struct MeshConfig {
   nlohmann::json start_shape = {{"name", "icosphere"}};
   nlohmann::json smoother = {{"name", "laplacian"}};
   nlohmann::json refinement = {{"name", "thesis_red"}};
+  nlohmann::json sizing = {{"name", "uniform"}};
   // advance
   double speed_factor = 0.5;    // step = speed_factor * distance to T ...
   double max_step = 1.0;        // ... at most this many l

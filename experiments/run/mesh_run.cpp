@@ -110,6 +110,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   auto start = make_start_shape(config.start_shape);
   auto refinement = make_refinement(config.refinement);
   auto smoother = make_smoother(config.smoother);
+  const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
@@ -141,7 +142,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);
   const AdvanceInputs in{target, target_tree, TargetQueries{*field.strategy, *exact.closest, *exact.rays},
-                         *start.strategy, *refinement.strategy, *smoother.strategy, seed.point, seed.distance};
+                         *start.strategy, *refinement.strategy, *smoother.strategy, seed.point, seed.distance,
+                         sizing.strategy.get()};
   AdvanceResult result = advance_volumes(in, o, &observer);
 
   // The result must be valid by construction; check it anyway and never write an invalid mesh.

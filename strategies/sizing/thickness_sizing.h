@@ -1,0 +1,51 @@
+#pragma once
+// Sizing "thickness": the target edge length shrinks where T is thin, so the front can enter legs,
+// ears and fins narrower than a few l instead of closing over their mouths. T's local thickness at
+// each of its vertices is the median length of a few rays cast inward (a shape-diameter estimate);
+// the local length is thickness / cells_across, at least min_scale * l and at most l, splatted onto a
+// grid over T's box around each vertex and then graded (it grows by at most `gradation` per unit of
+// distance) so sizes change gently. Looked up trilinearly.
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/interfaces/mesh_strategies.h"
+#include "core/interfaces/target_queries.h"
+#include "core/io/json_options.h"
+#include "core/mesh/tri_mesh.h"
+
+namespace advol {
+
+struct ThicknessSizingOptions {
+  double cells_across = 2.0;  // edges across the thickness of a thin part
+  double min_scale = 0.25;    // floor of the local length, as a fraction of l
+  double gradation = 0.3;     // the local length grows by at most this much per unit of distance
+  static ThicknessSizingOptions read(JsonOptions& in);
+  nlohmann::json to_json() const {
+    return {{"cells_across", cells_across}, {"min_scale", min_scale}, {"gradation", gradation}};
+  }
+};
+
+// T's thickness at each of its vertices: the median distance along rays cast inward from the vertex
+// (its normal and a cone of 30 degrees around it) to where they leave T; +inf where no ray hits.
+std::vector<double> vertex_thickness(const TriMesh& target, const RayCaster& rays);
+
+class ThicknessSizing : public SizingField {
+ public:
+  // `l` is the global target edge length (absolute).
+  ThicknessSizing(const TriMesh& target, const RayCaster& rays, double l, ThicknessSizingOptions options);
+  double scale_at(const Vec3& p) const override;
+  // Fraction of grid nodes with a scale below 1 (for the run's log).
+  double refined_fraction() const;
+
+ private:
+  float& node(int i, int j, int k) { return scale_[(static_cast<size_t>(k) * dims_[1] + j) * dims_[0] + i]; }
+  float node(int i, int j, int k) const { return scale_[(static_cast<size_t>(k) * dims_[1] + j) * dims_[0] + i]; }
+  void grade(double per_cell);
+
+  Vec3 origin_;
+  double cell_ = 1;
+  int dims_[3] = {1, 1, 1};
+  std::vector<float> scale_;  // float: the grid is the run's largest fixed allocation
+};
+
+}  // namespace advol

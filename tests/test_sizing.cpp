@@ -1,0 +1,84 @@
+// Sizing "thickness": T's thickness from inward rays, and the local length it gives M.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "core/io/input_error.h"
+#include "experiments/config/mesh_config.h"
+#include "mesh_builders.h"
+#include "strategies/registry.h"
+#include "strategies/sizing/thickness_sizing.h"
+#include "strategies/target/embree_target.h"
+
+using namespace advol;
+
+namespace {
+
+// The boundary of the tet ball (a unit sphere), flattened along z by `squash`: a disc-like
+// ellipsoid 2 * squash thick at its centre.
+TriMesh squashed_sphere(double squash) {
+  TriMesh t = test::tet_ball(3).boundary_surface();
+  for (Vec3& p : t.vertices) p.z() *= squash;
+  return t;
+}
+
+int top_pole(const TriMesh& t) {
+  return static_cast<int>(std::max_element(t.vertices.begin(), t.vertices.end(),
+                                           [](const Vec3& a, const Vec3& b) { return a.z() < b.z(); }) -
+                          t.vertices.begin());
+}
+
+}  // namespace
+
+TEST_CASE("sizing: the thickness at a vertex is the median length of its inward rays through T", "[sizing]") {
+  for (double squash : {1.0, 0.1}) {
+    INFO("squash " << squash);
+    const TriMesh t = squashed_sphere(squash);
+    const EmbreeTarget rays(t);
+    const std::vector<double> thickness = vertex_thickness(t, rays);
+    // Through the pole the normal ray crosses the whole height 2 * squash; the six rays tilted by 30
+    // degrees (the median is one of them) cross 2 cos 30 = 1.73 of it in the ball, a little more than
+    // the height in the flat disc.
+    const double at_pole = thickness[top_pole(t)];
+    CHECK(at_pole >= 0.85 * 2 * squash);
+    CHECK(at_pole <= 1.25 * 2 * squash);
+    for (double w : thickness) CHECK(w > 0);
+  }
+}
+
+TEST_CASE("sizing: the local length shrinks in a thin part, to thickness over cells_across, and is l elsewhere", "[sizing]") {
+  const double l = 0.4;
+  ThicknessSizingOptions o;
+  o.cells_across = 2;
+  o.min_scale = 0.1;
+  SECTION("a ball thicker than 2 l keeps l everywhere") {
+    const TriMesh t = squashed_sphere(1.0);
+    const EmbreeTarget rays(t);
+    const ThicknessSizing sizing(t, rays, l, o);
+    for (const Vec3& p : {Vec3(0, 0, 0), Vec3(0.5, 0.2, -0.3), Vec3(0, 0, 0.9)}) CHECK(sizing.scale_at(p) == 1.0);
+    CHECK(sizing.refined_fraction() == 0.0);
+  }
+  SECTION("a disc 0.2 thick gets about 0.1 / l at its centre, and no less than min_scale") {
+    const TriMesh t = squashed_sphere(0.1);
+    const EmbreeTarget rays(t);
+    const ThicknessSizing sizing(t, rays, l, o);
+    const double centre = sizing.scale_at(Vec3(0, 0, 0));
+    CHECK(centre >= o.min_scale);
+    CHECK(centre <= 1.3 * 0.2 / (o.cells_across * l));
+    CHECK(sizing.refined_fraction() > 0.0);
+    o.min_scale = 0.5;
+    CHECK(ThicknessSizing(t, rays, l, o).scale_at(Vec3(0, 0, 0)) == Approx(0.5).margin(1e-6));
+  }
+}
+
+TEST_CASE("sizing: the config names the strategy, fills in its options and refuses unknown ones", "[sizing][config]") {
+  MeshConfig c = parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "thickness", "cells_across": 3}})"));
+  const nlohmann::json resolved = c.resolved()["sizing"];
+  CHECK(resolved["name"] == "thickness");
+  CHECK(resolved["cells_across"] == 3.0);
+  CHECK(resolved.contains("min_scale"));
+  CHECK(parse_mesh_config(nlohmann::json::object()).resolved()["sizing"]["name"] == "uniform");
+  CHECK_THROWS_AS(parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "thickness", "cels": 3}})")), InputError);
+  CHECK_THROWS_AS(parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "feature"}})")), InputError);
+  CHECK_THROWS_AS(parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "thickness", "min_scale": 0}})")), InputError);
+}
