@@ -7,6 +7,7 @@
 #include "core/advance/final_peel.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
+#include "core/ops/edge_sizing.h"
 #include "core/quality/mesh_quality.h"
 #include "core/quality/tet_quality.h"
 #include "core/validate/self_intersections.h"
@@ -163,6 +164,22 @@ TEST_CASE("a front splits in two when the vertices between its halves go inactiv
   CHECK(by_ray[0].active);
   CHECK(by_ray[0].by_ray);
   CHECK(by_ray[0].distance == 5);
+}
+
+TEST_CASE("where M's local length is shorter, a vertex must come nearer to T to count as there", "[advance][sizing]") {
+  TetMesh m = test::single_tet();
+  BoundaryIndex boundary;
+  boundary.build(m, 1.0);
+  FakeTarget target;
+  target.distance = [](const Vec3&) { return 0.05; };  // every vertex 0.05 from T, d = 0.1
+  const TargetQueries q{target, target, target};
+  const ActivityOptions opt{0.1, 0.0};
+  for (const auto& a : classify_activity(m, boundary, q, opt)) CHECK_FALSE(a.active);
+  // Vertex 0's local length is a quarter of l: d there is 0.025, so it still has to move.
+  m.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0)[0] = 0.25;
+  const auto scaled = classify_activity(m, boundary, q, opt);
+  CHECK(scaled[0].active);
+  for (int v = 1; v < 4; ++v) CHECK_FALSE(scaled[v].active);
 }
 
 TEST_CASE("start shapes are valid balls with the requested bounding-box diagonal", "[advance]") {

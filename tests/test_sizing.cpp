@@ -55,7 +55,12 @@ TEST_CASE("sizing: the local length shrinks in a thin part, to thickness over ce
     const TriMesh t = squashed_sphere(1.0);
     const EmbreeTarget rays(t);
     const ThicknessSizing sizing(t, rays, l, o);
-    for (const Vec3& p : {Vec3(0, 0, 0), Vec3(0.5, 0.2, -0.3), Vec3(0, 0, 0.9)}) CHECK(sizing.scale_at(p) == 1.0);
+    // Exactly 1, not 1 minus rounding: a scale below 1 would count as locally sized.
+    int below = 0;
+    for (double x = -0.9; x < 0.9; x += 0.0731)
+      for (double y = -0.9; y < 0.9; y += 0.0677)
+        for (double z = -0.9; z < 0.9; z += 0.0893) below += sizing.scale_at(Vec3(x, y, z)) != 1.0;
+    CHECK(below == 0);
     CHECK(sizing.refined_fraction() == 0.0);
   }
   SECTION("a disc 0.2 thick gets about 0.1 / l at its centre, and no less than min_scale") {

@@ -139,7 +139,9 @@ double ThicknessSizing::scale_at(const Vec3& p) const {
     const double w = (di ? f[0] : 1 - f[0]) * (dj ? f[1] : 1 - f[1]) * (dk ? f[2] : 1 - f[2]);
     s += w * node(std::min(i0[0] + di, dims_[0] - 1), std::min(i0[1] + dj, dims_[1] - 1), std::min(i0[2] + dk, dims_[2] - 1));
   }
-  return std::min(1.0, s);
+  // Where every corner is 1 the weights' rounding must not make the scale 0.9999999999999997: an
+  // edge would then count as locally sized, and the run would differ from a uniform one.
+  return s > 1 - 1e-9 ? 1.0 : s;
 }
 
 double ThicknessSizing::refined_fraction() const {
