@@ -84,6 +84,30 @@ TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid
   CHECK(summary["distance_percent_of_diagonal"]["mesh_to_target_mean"].get<double>() < 3.0);
 }
 
+TEST_CASE("the thickness sizing lets the front into the ant's legs, which a uniform length closes over", "[mesh][sizing]") {
+  // At l = 6% the legs are thinner than 2 l: uniform, the front caps them and stalls with under a
+  // fifth of the volume filled (measured 17%); with local lengths of thickness / 2 it fills them.
+  test::TempDir dir;
+  double fill[2] = {0, 0};
+  const char* sizing[2] = {"uniform", "thickness"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir.file(std::string(sizing[k]) + ".mesh");
+    const int code = test::run_advol("mesh '" + test::mesh_path("ant.obj") + "' -o '" + out + "' --config '" +
+                                     test::source_path("configs/default.json") +
+                                     "' --set target_edge_length=0.06 --set 'sizing={\"name\": \"" + sizing[k] +
+                                     "\"}' --set limits.timeout_seconds=600 --quiet",
+                                     dir.file(std::string(sizing[k]) + ".txt"));
+    REQUIRE((code == 0 || code == 3));
+    check_output_mesh(out);
+    const auto summary = read_json(dir.file(std::string(sizing[k]) + ".summary.json"));
+    CHECK(summary["inverted_tets"].get<int>() == 0);
+    fill[k] = summary["fill_fraction"].get<double>();
+    CHECK(read_json(dir.file(std::string(sizing[k]) + ".config.json"))["sizing"]["name"] == sizing[k]);
+  }
+  CHECK(fill[0] < 0.5);
+  CHECK(fill[1] > 0.85);
+}
+
 TEST_CASE("the thesis pipeline (configs/thesis.json) converges on the sphere", "[mesh]") {
   // Issue 3's acceptance run is at the thesis's l = 2% (18 s in Release); l = 4% takes the same
   // path (laplacian, thesis_red on the active front, 0.99 x distance) in a few seconds.
