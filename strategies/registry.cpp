@@ -136,23 +136,38 @@ Made<DistanceField> make_distance_field(const nlohmann::json& spec, const TriMes
   return {std::make_unique<OpenVdbDistanceField>(target, o), with_name(name, field_options_json(o))};
 }
 
-nlohmann::json resolved_sizing_spec(const nlohmann::json& spec) {
+namespace {
+
+// One strict read of a sizing spec: its name, the thickness options when it names "thickness", and
+// the spec with every option filled in.
+struct SizingSpec {
+  std::string name;
+  ThicknessSizingOptions thickness;
+  nlohmann::json resolved;
+};
+
+SizingSpec read_sizing_spec(const nlohmann::json& spec) {
   JsonOptions in(spec, "sizing");
-  const std::string name = spec_name("sizing", spec, in);
+  SizingSpec out;
+  out.name = spec_name("sizing", spec, in);
   nlohmann::json options = nlohmann::json::object();
-  if (name == "thickness") options = ThicknessSizingOptions::read(in).to_json();
+  if (out.name == "thickness") {
+    out.thickness = ThicknessSizingOptions::read(in);
+    options = out.thickness.to_json();
+  }
   in.finish();
-  return with_name(name, options);
+  out.resolved = with_name(out.name, options);
+  return out;
 }
 
+}  // namespace
+
+nlohmann::json resolved_sizing_spec(const nlohmann::json& spec) { return read_sizing_spec(spec).resolved; }
+
 Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays, double l) {
-  const nlohmann::json resolved = resolved_sizing_spec(spec);
-  if (resolved["name"] != "thickness") return {nullptr, resolved};
-  JsonOptions in(resolved, "sizing");
-  in.string("name", "");
-  const auto o = ThicknessSizingOptions::read(in);
-  in.finish();
-  return {std::make_unique<ThicknessSizing>(target, rays, l, o), resolved};
+  const SizingSpec s = read_sizing_spec(spec);
+  if (s.name != "thickness") return {nullptr, s.resolved};
+  return {std::make_unique<ThicknessSizing>(target, rays, l, s.thickness), s.resolved};
 }
 
 ExactTargetQueries make_target_queries(const nlohmann::json& spec, const TriMesh& target) {

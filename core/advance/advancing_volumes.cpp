@@ -25,8 +25,7 @@ double mean_boundary_edge(const TetMesh& mesh, const BoundaryIndex& boundary, in
 MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std::vector<int>>& fronts,
                          const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
   MoveStats stats;
-  // Where the local target length is shorter, so is the longest step.
-  const std::vector<double>* scale = mesh.vertex_attributes.find(kSizeScaleAttribute);
+  const EdgeSizing local(1.0, mesh);  // where the local target length is shorter, so is the longest step
   for (const auto& front : fronts) {
     // Directions and steps are taken from the front as it stands before any of its vertices moves:
     // normals recomputed after each neighbour's move would feed back and wrinkle the front.
@@ -35,7 +34,7 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       const int v = front[k];
       const Vec3 n = boundary_vertex_normal(mesh, guard.boundary(), v);
       double step = o.speed_factor * activity[v].distance;
-      if (o.max_step > 0) step = std::min(step, o.max_step * (scale ? EdgeSizing(1.0, scale).at_vertex(v) : 1.0));
+      if (o.max_step > 0) step = std::min(step, o.max_step * local.at_vertex(v));
       if (o.max_step_local > 0) step = std::min(step, o.max_step_local * mean_boundary_edge(mesh, guard.boundary(), v));
       destination[k] = mesh.positions[v] + step * n;
     }

@@ -34,7 +34,7 @@ class ThicknessSizing : public SizingField {
   // `l` is the global target edge length (absolute).
   ThicknessSizing(const TriMesh& target, const RayCaster& rays, double l, ThicknessSizingOptions options);
   double scale_at(const Vec3& p) const override;
-  // Fraction of grid nodes with a scale below 1 (for the run's log).
+  // Fraction of grid nodes with a scale below 1 (how much of the box the field refines).
   double refined_fraction() const;
 
  private:
