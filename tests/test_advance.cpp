@@ -7,6 +7,7 @@
 #include "core/advance/final_peel.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
+#include "core/advance/worst_tet_relaxation.h"
 #include "core/ops/edge_sizing.h"
 #include "core/quality/mesh_quality.h"
 #include "core/quality/tet_quality.h"
@@ -390,4 +391,108 @@ TEST_CASE("the final peel removes a flat boundary tet only where the faces it ex
     CHECK(s.candidates == 0);
     CHECK(m.num_live_tets() == 2);
   }
+}
+
+TEST_CASE("the worst-tet relaxation raises the worst tet of a dented star and keeps boundary vertices on T", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);
+  const AabbTree tree(face_boxes(far_target));
+  const UnitSphereTarget unit_sphere;
+  TetMesh m = test::tet_ball(2);
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  WorstTetRelaxation relax;
+  relax.floors.min_scaled_jacobian = 0.2;
+  relax.floors.min_dihedral_deg = 15;
+  relax.max_face_distance = 0.1;
+  auto worst_sj = [&] { return mesh_quality(m).scaled_jacobian.min; };
+
+  SECTION("an interior vertex pushed almost onto a face of its star") {
+    int v = -1;
+    for (int u = 0; u < m.num_vertices() && v < 0; ++u)
+      if (!guard.boundary().is_boundary_vertex(u)) v = u;
+    REQUIRE(v >= 0);
+    // Toward the opposite face of one tet of its star, 95% of the way: that tet turns into a sliver.
+    const Tet& t = m.tets[m.vertex_star(v).front()];
+    Vec3 face_centroid = Vec3::Zero();
+    for (int u : t) if (u != v) face_centroid += m.positions[u] / 3.0;
+    const Vec3 target = m.positions[v] + 0.95 * (face_centroid - m.positions[v]);
+    guard.move(v, target, TargetCheck::kNone);
+    const double dented = worst_sj();
+    REQUIRE(dented < 0.2);
+    const WorstTetRelaxationStats s = relax_worst_tets(m, guard, unit_sphere, relax);
+    CHECK(s.tets_under_floors_before > 0);
+    CHECK(s.moves > 0);
+    CHECK(s.tets_under_floors_after < s.tets_under_floors_before);
+    CHECK(worst_sj() > dented);
+    CHECK(all_positive(m));
+  }
+  SECTION("a boundary vertex slid along T toward a neighbour") {
+    const int v = guard.boundary().boundary_vertices().front();
+    const int u = guard.boundary().boundary_neighbours(v).front();
+    const Vec3 slid = unit_sphere.closest(m.positions[v] + 0.85 * (m.positions[u] - m.positions[v])).point;
+    REQUIRE(guard.place(v, slid, TargetCheck::kNone));
+    const double dented = worst_sj();
+    REQUIRE(dented < 0.2);
+    const WorstTetRelaxationStats s = relax_worst_tets(m, guard, unit_sphere, relax);
+    CHECK(s.moves > 0);
+    CHECK(worst_sj() > dented);
+    for (int b : guard.boundary().boundary_vertices()) CHECK(unit_sphere.closest(m.positions[b]).distance < 1e-9);
+    CHECK(all_positive(m));
+  }
+  SECTION("nothing moves when no tet is under the floors") {
+    const std::vector<Vec3> before = m.positions;
+    relax.floors.min_scaled_jacobian = 1e-3;
+    relax.floors.min_dihedral_deg = 0.1;
+    const WorstTetRelaxationStats s = relax_worst_tets(m, guard, unit_sphere, relax);
+    CHECK(s.tets_under_floors_before == 0);
+    CHECK(s.moves == 0);
+    CHECK(m.positions == before);
+  }
+}
+
+// The unit sphere with a bump: points within 30 degrees of `peak` have their closest point at radius `height`.
+struct BumpedSphereTarget : ClosestPointQuery {
+  Vec3 peak;
+  double height = 1;
+  ClosestPoint closest(const Vec3& p) const override {
+    const Vec3 u = p / p.norm();
+    const double r = u.dot(peak) > std::cos(M_PI / 6) ? height : 1.0;
+    ClosestPoint c;
+    c.point = r * u;
+    c.distance = std::abs(p.norm() - r);
+    c.face = 0;
+    return c;
+  }
+  ClosestPoint closest_within(const Vec3& p, double) const override { return closest(p); }
+};
+
+TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets around it are relaxed", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);
+  const AabbTree tree(face_boxes(far_target));
+  NoSmoothing no_smoothing;
+  TetMesh m = test::tet_ball(2);  // min scaled Jacobian 0.408
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  // T bulges 15% out over one boundary vertex (found by trying the ball's boundary vertices in order:
+  // for this one the floor 0.4 stops the plain pull short of T).
+  const int v = guard.boundary().boundary_vertices()[14];
+  BumpedSphereTarget bump;
+  bump.peak = m.positions[v].normalized();
+  bump.height = 1.15;
+  ReachTargetOptions o;
+  o.pull.min_distance = 0.05;
+  o.pull.min_scaled_jacobian = 0.4;
+  o.rounds = 2;
+  o.relaxation.floors = o.pull;
+  o.relaxation.max_face_distance = 0.1;
+  TetMesh plain_mesh = m;
+  MoveGuard plain_guard(plain_mesh, far_target, tree, 0.5, GuardOptions{8});
+  reach_target(plain_mesh, plain_guard, bump, no_smoothing, o);
+  REQUIRE(bump.closest(plain_mesh.positions[v]).distance > 0.05);
+
+  o.relax_stragglers = true;
+  const ReachTargetStats s = reach_target(m, guard, bump, no_smoothing, o);
+  CHECK(s.relaxed_pulls > 0);
+  CHECK(bump.closest(m.positions[v]).distance <= 0.05);
+  CHECK(all_positive(m));
+  REQUIRE(m.check_invariants().ok);
+  CHECK(mesh_quality(m).scaled_jacobian.min >= 0.4);
 }

@@ -221,13 +221,24 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     ReachTargetOptions reach;
     reach.pull = frozen;
     reach.face_distance = o.split_far_faces ? chord_distance : 0;
+    reach.relax_stragglers = o.relax_stragglers;
+    reach.relaxation.floors = frozen;
+    reach.relaxation.max_face_distance = chord_distance;
     const ReachTargetStats s = reach_target(mesh, guard, in.queries.closest, in.smoother, reach);
     result.frozen_pulls += s.pulls;
     result.far_face_splits += s.face_splits;
+    result.relaxed_pulls += s.relaxed_pulls;
   }
   if (o.final_peel_below_sj > 0) {
     result.final_peels = peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
     mesh.compact();
+  }
+  if (o.relax_worst_tets) {
+    guard.rebuild();
+    WorstTetRelaxation relax;
+    relax.floors = frozen;
+    relax.max_face_distance = chord_distance;
+    result.worst_tet_relaxation = relax_worst_tets(mesh, guard, in.queries.closest, relax);
   }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex

@@ -11,6 +11,7 @@
 #include "core/advance/fronts.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
+#include "core/advance/worst_tet_relaxation.h"
 #include "core/interfaces/mesh_strategies.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
@@ -61,6 +62,12 @@ struct AdvanceOptions {
   // Last of all, flat tets with two or three boundary faces under this scaled Jacobian are peeled
   // where the boundary stays near T (core/advance/final_peel.h). 0 = off (thesis).
   double final_peel_below_sj = 0;
+  // Very last: the vertices of tets under the frozen pull's floors are moved where the worst tet of
+  // their star is best (core/advance/worst_tet_relaxation.h). Off in the thesis.
+  bool relax_worst_tets = false;
+  // With the frozen pull: vertices it left away from T get a second try, pulled with the guard
+  // alone and the tets around them relaxed, kept only if those keep the floors (reach_target.h).
+  bool relax_stragglers = false;
   GuardOptions guard;
 };
 
@@ -102,6 +109,8 @@ struct AdvanceResult {
   MoveStats frozen_pulls;                // summed over the end of the run
   long long far_face_splits = 0;
   long long final_peels = 0;
+  WorstTetRelaxationStats worst_tet_relaxation;
+  long long relaxed_pulls = 0;
   double seconds = 0;
 };
 

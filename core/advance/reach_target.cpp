@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/ops/edge_sizing.h"
 #include "core/ops/edge_split.h"
 
 namespace advol {
@@ -110,6 +111,47 @@ void smooth_keeping_floor(TetMesh& mesh, MoveGuard& guard, Smoother& smoother, c
   guard.rebuild();
 }
 
+// Every tet that shares a vertex with one of `tets`.
+std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets) {
+  std::set<int> out;
+  for (int t : tets)
+    for (int u : mesh.tets[t])
+      for (int s : mesh.vertex_star(u)) out.insert(s);
+  return {out.begin(), out.end()};
+}
+
+// A vertex the floored pull left away from T goes onto T as far as the guard alone allows, then the
+// tets around it (those touching its star) are relaxed (core/advance/worst_tet_relaxation.h); the
+// whole attempt is kept only if the vertex ends within the pull's reach and every tet the relaxed
+// vertices touch keeps the floor rule against its shape before, otherwise the mesh is put back.
+long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
+                               const ReachTargetOptions& o) {
+  const EdgeSizing local(1.0, mesh);
+  long long kept = 0;
+  const std::vector<int> boundary_vertices = guard.boundary().boundary_vertices();  // a copy: rebuilds below
+  for (int v : boundary_vertices) {
+    const ClosestPoint c = closest.closest(mesh.positions[v]);
+    const double reach = o.pull.min_distance * local.at_vertex(v);
+    if (c.distance <= reach || c.distance > o.pull.max_distance * local.at_vertex(v)) continue;
+    const std::vector<int> around = tets_touching(mesh, mesh.vertex_star(v));
+    const std::vector<int> checked = tets_touching(mesh, around);
+    std::vector<FloorShape> before(checked.size());
+    for (size_t i = 0; i < checked.size(); ++i) before[i] = floor_shape(mesh, checked[i], -1, Vec3::Zero(), o.pull);
+    const TetMesh snapshot = mesh;
+    bool keep = guard.move(v, c.point, TargetCheck::kNone) != MoveOutcome::kUndone &&
+                closest.closest(mesh.positions[v]).distance <= reach;
+    if (keep) {
+      relax_worst_tets_among(mesh, guard, closest, around, o.relaxation);
+      for (size_t i = 0; i < checked.size() && keep; ++i)
+        keep = keeps_floor(before[i], floor_shape(mesh, checked[i], -1, Vec3::Zero(), o.pull), o.pull);
+    }
+    if (keep) { ++kept; continue; }
+    mesh = snapshot;
+    guard.rebuild();
+  }
+  return kept;
+}
+
 }  // namespace
 
 ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, Smoother& smoother,
@@ -129,6 +171,7 @@ ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPoin
     if (moved.accepted + moved.bisected == 0 && splits == 0) break;
     smooth_keeping_floor(mesh, guard, smoother, o.pull);
   }
+  if (o.relax_stragglers) stats.relaxed_pulls = pull_with_relaxation(mesh, guard, closest, o);
   return stats;
 }
 

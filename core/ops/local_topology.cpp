@@ -17,6 +17,15 @@ bool is_even(const std::array<int, 4>& p) {
 
 }  // namespace
 
+double mean_star_edge_length(const TetMesh& mesh, const std::vector<int>& star, int v) {
+  double sum = 0;
+  int n = 0;
+  for (int t : star)
+    for (int u : mesh.tets[t])
+      if (u != v) { sum += (mesh.positions[u] - mesh.positions[v]).norm(); ++n; }
+  return n ? sum / n : 0.0;
+}
+
 bool valid_vertex(const TetMesh& mesh, int v) { return v >= 0 && v < mesh.num_vertices(); }
 
 bool edge_exists(const TetMesh& mesh, int a, int b) {

@@ -25,6 +25,10 @@ EdgeRing edge_ring(const TetMesh& mesh, int a, int b);
 // as it passes `limit`. A cheap filter before edge_ring for callers that need only small closed rings.
 int tets_around_edge(const TetMesh& mesh, int t, int a, int b, int limit);
 
+// Mean length of the edges from v to the other vertices of its star's tets (each counted once per
+// tet): the local size that scales a vertex's trial steps.
+double mean_star_edge_length(const TetMesh& mesh, const std::vector<int>& star, int v);
+
 bool valid_vertex(const TetMesh& mesh, int v);
 bool edge_exists(const TetMesh& mesh, int a, int b);
 bool face_exists(const TetMesh& mesh, int a, int b, int c);

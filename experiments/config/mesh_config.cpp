@@ -49,6 +49,8 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.frozen_pull_min_dihedral = adv.number("frozen_pull_min_dihedral", c.frozen_pull_min_dihedral, 0.0, 70.0);
   c.split_far_faces = adv.boolean("split_far_faces", c.split_far_faces);
   c.final_peel_below_sj = adv.number("final_peel_below_sj", c.final_peel_below_sj, 0.0, 1.0);
+  c.relax_worst_tets = adv.boolean("relax_worst_tets", c.relax_worst_tets);
+  c.relax_stragglers = adv.boolean("relax_stragglers", c.relax_stragglers);
   adv.finish();
 
   JsonOptions lim(in.object("limits"), "limits");
@@ -87,7 +89,8 @@ nlohmann::json MeshConfig::resolved() const {
                    {"needle_collapse_angle", needle_collapse_angle},
                    {"frozen_pull_min_sj", frozen_pull_min_sj},
                    {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces},
-                   {"final_peel_below_sj", final_peel_below_sj}}},
+                   {"final_peel_below_sj", final_peel_below_sj}, {"relax_worst_tets", relax_worst_tets},
+                   {"relax_stragglers", relax_stragglers}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
   };

@@ -134,6 +134,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
   o.split_far_faces = config.split_far_faces;
   o.final_peel_below_sj = config.final_peel_below_sj;
+  o.relax_worst_tets = config.relax_worst_tets;
+  o.relax_stragglers = config.relax_stragglers;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
@@ -199,6 +201,10 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                             {"undone", result.projection_moves.undone}}},
       {"far_face_splits", result.far_face_splits},
       {"final_peels", result.final_peels},
+      {"relaxed_pulls", result.relaxed_pulls},
+      {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
+                                {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
+                                {"moves", result.worst_tet_relaxation.moves}}},
       {"frozen_pulls", {{"accepted", result.frozen_pulls.accepted}, {"bisected", result.frozen_pulls.bisected},
                         {"undone", result.frozen_pulls.undone}}},
   };

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/advance/fronts.h"
+#include "core/ops/local_topology.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
 #include "core/quality/tet_quality.h"
@@ -82,15 +83,6 @@ bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double thre
   return true;
 }
 
-double mean_edge_length(const TetMesh& mesh, const std::vector<int>& star, int v) {
-  double sum = 0;
-  int n = 0;
-  for (int t : star)
-    for (int u : mesh.tets[t])
-      if (u != v) { sum += (mesh.positions[u] - mesh.positions[v]).norm(); ++n; }
-  return n ? sum / n : 0.0;
-}
-
 }  // namespace
 
 MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
@@ -105,7 +97,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     const bool on_boundary = boundary.is_boundary_vertex(v);
     if (on_boundary && !options_.smooth_boundary) continue;
     const std::vector<int> star = mesh.vertex_star(v);
-    const double h_edge = mean_edge_length(mesh, star, v);
+    const double h_edge = mean_star_edge_length(mesh, star, v);
     if (!(h_edge > 0)) continue;
     const bool on_front = on_boundary && active && (*active)[v] > 0;
     if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
