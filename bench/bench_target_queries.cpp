@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/io/surface_reader.h"
+#include "core/validate/surface_check.h"
 #include "strategies/target/embree_target.h"
 #include "strategies/target/openvdb_distance_field.h"
 #include "strategies/target/seed.h"
@@ -111,3 +112,16 @@ static void BM_TargetEmbreeBuild(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(EmbreeTarget(mesh).build_seconds());
 }
 BENCHMARK(BM_TargetEmbreeBuild)->Unit(benchmark::kMillisecond);
+
+// Reading and validating the input: what the unit tests used to time with a wall-clock bound.
+static void BM_SurfaceReadBuste(benchmark::State& state) {
+  const std::string path = mesh_path("buste.obj");
+  for (auto _ : state) benchmark::DoNotOptimize(read_surface(path).faces.size());
+}
+BENCHMARK(BM_SurfaceReadBuste)->Unit(benchmark::kMillisecond);
+
+static void BM_SurfaceCheckBuste(benchmark::State& state) {
+  const TriMesh& mesh = buste().mesh;
+  for (auto _ : state) benchmark::DoNotOptimize(check_surface(mesh).valid);
+}
+BENCHMARK(BM_SurfaceCheckBuste)->Unit(benchmark::kMillisecond);

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -149,14 +148,9 @@ TEST_CASE("Verdicts on thesis_extra match MANIFEST.md", "[surface]") {
   for (const auto& m : thesis_extra_set()) check_model(m);
 }
 
-TEST_CASE("Checking buste (34678 faces) takes about a second or less", "[surface]") {
-  const TriMesh mesh = read_surface(mesh_path("buste.obj"));
-  const auto start = std::chrono::steady_clock::now();
-  const SurfaceReport r = check_surface(mesh);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  WARN("check_surface(buste.obj) took " << seconds << " s");
-  CHECK(r.valid);
-  CHECK(seconds < 3.0);  // the target is ~1 s; generous because the build machine is shared
+TEST_CASE("The largest developer model, buste (34678 faces), checks valid", "[surface]") {
+  // Its time is measured in bench/ (BM_SurfaceCheckBuste), not bounded here: machines are shared.
+  CHECK(check_surface(read_surface(mesh_path("buste.obj"))).valid);
 }
 
 TEST_CASE("Self-intersection result does not depend on the thread count", "[surface]") {

@@ -2,7 +2,6 @@
 // compared with the vertices and faces they were written from; then one bad file per failure class.
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -424,13 +423,9 @@ TEST_CASE("Bad surface files: one InputError naming the file per failure class",
   }
 }
 
-TEST_CASE("Reading the largest developer model is fast", "[surface]") {
-  const std::string path = advol::test::mesh_path("buste.obj");
-  const auto start = std::chrono::steady_clock::now();
-  const TriMesh m = read_surface(path);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  CHECK(m.vertices.size() == 17341);  // V and F from MANIFEST.md
+TEST_CASE("Reading the largest developer model gives the counts MANIFEST.md lists", "[surface]") {
+  // Its time is measured in bench/ (BM_SurfaceReadBuste), not bounded here: machines are shared.
+  const TriMesh m = read_surface(advol::test::mesh_path("buste.obj"));
+  CHECK(m.vertices.size() == 17341);
   CHECK(m.faces.size() == 34678);
-  WARN("read buste.obj (34678 faces) in " << seconds << " s");
-  CHECK(seconds < 0.5);  // typically ~0.02 s; generous for a loaded machine
 }
