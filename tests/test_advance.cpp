@@ -481,8 +481,7 @@ TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets 
   o.pull.min_distance = 0.05;
   o.pull.min_scaled_jacobian = 0.4;
   o.rounds = 2;
-  o.relaxation.floors = o.pull;
-  o.relaxation.max_face_distance = 0.1;
+  o.relax_face_distance = 0.1;
   TetMesh plain_mesh = m;
   MoveGuard plain_guard(plain_mesh, far_target, tree, 0.5, GuardOptions{8});
   reach_target(plain_mesh, plain_guard, bump, no_smoothing, o);

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/advance/worst_tet_relaxation.h"
 #include "core/ops/edge_sizing.h"
 #include "core/ops/edge_split.h"
 
@@ -127,6 +128,9 @@ std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets
 long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                const ReachTargetOptions& o) {
   const EdgeSizing local(1.0, mesh);
+  WorstTetRelaxation relaxation;
+  relaxation.floors = o.pull;
+  relaxation.max_face_distance = o.relax_face_distance;
   long long kept = 0;
   const std::vector<int> boundary_vertices = guard.boundary().boundary_vertices();  // a copy: rebuilds below
   for (int v : boundary_vertices) {
@@ -141,7 +145,7 @@ long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPoi
     bool keep = guard.move(v, c.point, TargetCheck::kNone) != MoveOutcome::kUndone &&
                 closest.closest(mesh.positions[v]).distance <= reach;
     if (keep) {
-      relax_worst_tets_among(mesh, guard, closest, around, o.relaxation);
+      relax_worst_tets_among(mesh, guard, closest, around, relaxation);
       for (size_t i = 0; i < checked.size() && keep; ++i)
         keep = keeps_floor(before[i], floor_shape(mesh, checked[i], -1, Vec3::Zero(), o.pull), o.pull);
     }

@@ -14,7 +14,6 @@
 // removed (fandisk, l = 2%: min SJ 0.21 -> 0.12).
 #include "core/advance/boundary_projection.h"
 #include "core/advance/move_guard.h"
-#include "core/advance/worst_tet_relaxation.h"
 #include "core/interfaces/mesh_strategies.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
@@ -26,10 +25,11 @@ struct ReachTargetOptions {
   double face_distance = 0;     // absolute; faces whose centroid is farther get split (0: never)
   int rounds = 5;
   // After the rounds: each vertex still away from T is pulled onto it with the guard alone and the
-  // tets around it relaxed toward the floors (relaxation.floors should be pull's); kept only where
-  // they all keep the floor rule (see pull_with_relaxation in reach_target.cpp).
+  // tets around it relaxed toward pull's floors (core/advance/worst_tet_relaxation.h, with boundary
+  // faces kept within relax_face_distance, absolute, of T); kept only where they all keep the floor
+  // rule (see pull_with_relaxation in reach_target.cpp).
   bool relax_stragglers = false;
-  WorstTetRelaxation relaxation;
+  double relax_face_distance = 0;
 };
 
 struct ReachTargetStats {

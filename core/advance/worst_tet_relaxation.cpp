@@ -1,7 +1,6 @@
 #include "core/advance/worst_tet_relaxation.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -99,19 +98,17 @@ bool relax_vertex(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& clos
   return moved;
 }
 
-// Of `tets` (all live tets when null), those under the floors.
-std::vector<int> tets_under_floors(const TetMesh& mesh, const BoundaryProjection& floors, const std::vector<int>* tets) {
+std::vector<int> tets_under_floors(const TetMesh& mesh, const BoundaryProjection& floors, const std::vector<int>& tets) {
   std::vector<int> out;
-  auto consider = [&](int t) {
+  for (int t : tets)
     if (mesh.alive(t) && tet_score(mesh, t, -1, Vec3::Zero(), floors) < 1) out.push_back(t);
-  };
-  if (tets) for (int t : *tets) consider(t);
-  else for (int t = 0; t < mesh.tet_slots(); ++t) consider(t);
   return out;
 }
 
-WorstTetRelaxationStats relax(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
-                              const std::vector<int>* tets, const WorstTetRelaxation& o) {
+}  // namespace
+
+WorstTetRelaxationStats relax_worst_tets_among(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
+                                               const std::vector<int>& tets, const WorstTetRelaxation& o) {
   WorstTetRelaxationStats stats;
   std::vector<int> bad = tets_under_floors(mesh, o.floors, tets);
   stats.tets_under_floors_before = static_cast<long long>(bad.size());
@@ -127,16 +124,12 @@ WorstTetRelaxationStats relax(TetMesh& mesh, MoveGuard& guard, const ClosestPoin
   return stats;
 }
 
-}  // namespace
-
 WorstTetRelaxationStats relax_worst_tets(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                          const WorstTetRelaxation& o) {
-  return relax(mesh, guard, closest, nullptr, o);
-}
-
-WorstTetRelaxationStats relax_worst_tets_among(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
-                                               const std::vector<int>& tets, const WorstTetRelaxation& o) {
-  return relax(mesh, guard, closest, &tets, o);
+  std::vector<int> live;
+  for (int t = 0; t < mesh.tet_slots(); ++t)
+    if (mesh.alive(t)) live.push_back(t);
+  return relax_worst_tets_among(mesh, guard, closest, live, o);
 }
 
 }  // namespace advol
