@@ -150,6 +150,20 @@ TEST_CASE("a run stopped by its iteration cap still writes a valid mesh and exit
   CHECK_FALSE(read_json(dir.file("sphere.summary.json"))["converged"].get<bool>());
 }
 
+TEST_CASE("advol mesh without --config runs configs/default.json", "[mesh]") {
+  // The built-in config is the file as it was at build time: both runs resolve to the same config.
+  test::TempDir dir;
+  const std::string sphere = "'" + test::mesh_path("sphere.obj") + "'";
+  const std::string caps = " --set target_edge_length=0.1 --set limits.max_iterations=2 --quiet";
+  test::run_advol("mesh " + sphere + " -o '" + dir.file("builtin.mesh") + "'" + caps, dir.file("a.txt"));
+  test::run_advol("mesh " + sphere + " -o '" + dir.file("file.mesh") + "' --config '" +
+                      test::source_path("configs/default.json") + "'" + caps,
+                  dir.file("b.txt"));
+  const auto builtin = read_json(dir.file("builtin.config.json"));
+  CHECK(builtin == read_json(dir.file("file.config.json")));
+  CHECK(builtin["smoother"]["name"] == "quality");
+}
+
 TEST_CASE("bad configs and bad surfaces are refused before anything is written", "[mesh]") {
   test::TempDir dir;
   const std::string out = dir.file("x.mesh");

@@ -6,6 +6,7 @@
 #include "experiments/cli/args.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/exit_codes.h"
+#include "experiments/config/default_config.h"
 #include "experiments/config/mesh_config.h"
 #include "experiments/run/mesh_run.h"
 
@@ -17,7 +18,9 @@ const char* kUsage =
     "           [--metrics FILE.jsonl] [--summary FILE.json] [--quiet]\n"
     "Tet-meshes the closed genus-0 SURFACE by advancing volumes. Writes OUT, OUT-stem.config.json (the\n"
     "resolved config), OUT-stem.metrics.jsonl (one row per iteration) and OUT-stem.summary.json.\n"
-    "--set overrides one config key, e.g. --set smoother.name=laplacian --set limits.max_iterations=50.\n"
+    "Without --config it runs advol's default, configs/default.json (built in).\n"
+    "--set overrides one config key, e.g. --set limits.max_iterations=50, or a whole\n"
+    "strategy: --set 'smoother={\"name\": \"laplacian\"}' (one strategy's options are unknown keys to another).\n"
     "Exit: 0 converged, 3 stopped by a limit (a valid mesh is still written), 2 bad input, 1 internal error.";
 
 void print_summary(const nlohmann::json& s) {
@@ -51,7 +54,7 @@ int cmd_mesh(const CommandArgs& argv) {
   paths.summary = args.value("--summary");
   paths.complete();
 
-  nlohmann::json config_json = args.has("--config") ? load_json_file(args.value("--config")) : nlohmann::json::object();
+  nlohmann::json config_json = args.has("--config") ? load_json_file(args.value("--config")) : default_mesh_config_json();
   for (const auto& s : args.values("--set")) apply_override(config_json, s);
   const MeshConfig config = parse_mesh_config(config_json);
 
