@@ -65,3 +65,28 @@ TEST_CASE("quality smoother: skip_above leaves vertices whose stars are already 
     CHECK((m.positions[0] == displaced) == (skip_above == 0.0));
   }
 }
+
+TEST_CASE("quality smoother: skipping vertices settled in an unchanged star gives the same mesh, bit for bit", "[smoothing]") {
+  // One smoother kept across passes (it remembers settled stars) against a fresh one every pass (it
+  // smooths every vertex): the positions must agree exactly after every pass.
+  TetMesh kept_mesh = test::tet_ball(2);
+  unsigned seed = 12345;
+  auto jitter = [&seed]() { seed = seed * 1103515245u + 12345u; return ((seed >> 8) % 2001) / 1000.0 - 1.0; };
+  for (int v = 0; v < kept_mesh.num_vertices(); ++v)
+    if (!kept_mesh.is_boundary_vertex(v)) kept_mesh.positions[v] += 0.04 * Vec3(jitter(), jitter(), jitter());
+  TetMesh fresh_mesh = kept_mesh;
+  const TriMesh target = kept_mesh.boundary_surface();
+  const AabbTree tree(face_boxes(target));
+  MoveGuard kept_guard(kept_mesh, target, tree, 0.5, GuardOptions{5});
+  MoveGuard fresh_guard(fresh_mesh, target, tree, 0.5, GuardOptions{5});
+  QualitySmootherOptions o;
+  QualitySmoother kept(o);
+  for (int pass = 0; pass < 12; ++pass) {
+    INFO("pass " << pass);
+    kept.smooth(kept_mesh, kept_guard);
+    QualitySmoother(o).smooth(fresh_mesh, fresh_guard);
+    REQUIRE(kept_mesh.positions == fresh_mesh.positions);
+  }
+  CHECK(kept.skipped_settled() > 0);
+  test::require_valid(kept_mesh, fresh_mesh.total_volume());
+}

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <unordered_set>
 
 #include "core/advance/fronts.h"
+#include "core/ops/local_signature.h"
 #include "core/ops/local_topology.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
@@ -88,7 +91,14 @@ bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double thre
 MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   MoveStats stats;
   const BoundaryIndex& boundary = guard.boundary();
-  const SurfaceProjector before(mesh, boundary);
+  // Boundary vertices go back onto the pre-pass boundary only when there is no T to keep them at
+  // their distance from (below): build that snapshot only then.
+  std::optional<SurfaceProjector> before;
+  if (!target_) before.emplace(mesh, boundary);
+  // Stars settled in the last pass are looked up; this pass's settled stars replace them.
+  std::unordered_set<std::uint64_t> settled_last_pass;
+  settled_last_pass.swap(settled_);
+  settled_.reserve(settled_last_pass.size());
   const double p_exp = options_.exponent;
   const std::vector<double>* active = mesh.vertex_attributes.find("active");
   const std::vector<double>* distance = mesh.vertex_attributes.find("distance_to_target");
@@ -101,6 +111,15 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     if (!(h_edge > 0)) continue;
     const bool on_front = on_boundary && active && (*active)[v] > 0;
     if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
+    // Off the front, a vertex whose line search found no lower energy last time, in a star that has
+    // not changed by a bit since, would find none again: skip it (the same outcome, without the work).
+    const std::uint64_t signature = on_front ? 0 : star_signature(mesh, v, star, on_boundary ? 1 : 0);
+    if (!on_front && settled_last_pass.count(signature)) {
+      settled_.insert(signature);
+      ++skipped_settled_;
+      continue;
+    }
+    bool guard_refused = false, moved_at_all = false;
     if (on_front && options_.front_fairing > 0) {
       const std::vector<int> ring = boundary.boundary_neighbours(v);
       Vec3 mean = Vec3::Zero();
@@ -123,7 +142,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     const double offset = keep_offset ? target_->closest(mesh.positions[v]).distance : 0.0;
     auto constrain = [&](const Vec3& cand) -> Vec3 {
       if (!on_boundary || on_front) return cand;
-      if (!keep_offset) return before.project(cand);
+      if (!keep_offset) return before->project(cand);
       const ClosestPoint c = target_->closest(cand);
       return c.distance > 0 ? Vec3(c.point + (offset / c.distance) * (cand - c.point)) : cand;
     };
@@ -147,17 +166,20 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
           // The guard's own bisection would cut straight from x toward cand, off the offset surface
           // (toward T wherever T is concave); here a refused step is halved along the surface instead.
           if (cand == x) break;
-          if (!guard.place(v, cand, TargetCheck::kNoCrossing)) continue;
+          if (!guard.place(v, cand, TargetCheck::kNoCrossing)) { guard_refused = true; continue; }
           ++stats.accepted;
           moved = true;
           break;
         }
         const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
         moved = o != MoveOutcome::kUndone;
-        if (!moved) break;  // refused for a reason the energy cannot see (intersection): give up here
+        if (!moved) { guard_refused = true; break; }  // refused for a reason the energy cannot see (intersection): give up here
       }
+      moved_at_all = moved_at_all || moved;
       if (!moved) break;
     }
+    // A refusal by the guard depends on the rest of the mesh, which the signature does not cover.
+    if (!on_front && !moved_at_all && !guard_refused) settled_.insert(signature);
   }
   return stats;
 }

@@ -5,6 +5,9 @@
 // their tangent plane and are put back onto the pre-smoothing boundary, so the front cannot crumple or
 // shrink; inactive boundary vertices (near T) are put back at their distance from T instead, since
 // M's own boundary is a chordal surface inside T and sliding along it, pass after pass, shrinks M. Backtracking line search on the energy; every move guarded.
+#include <cstdint>
+#include <unordered_set>
+
 #include <nlohmann/json.hpp>
 
 #include "core/interfaces/mesh_strategies.h"
@@ -43,10 +46,16 @@ class QualitySmoother : public Smoother {
   explicit QualitySmoother(QualitySmootherOptions o) : options_(o) {}
   MoveStats smooth(TetMesh& mesh, MoveGuard& guard) override;
   void attach_target(const ClosestPointQuery* target) override { target_ = target; }
+  // Visits skipped so far because the vertex had settled in a star unchanged since.
+  long long skipped_settled() const { return skipped_settled_; }
 
  private:
   QualitySmootherOptions options_;
   const ClosestPointQuery* target_ = nullptr;
+  // Signatures (core/ops/local_signature.h) of the stars, off the front, in which the last pass's
+  // line search found no lower energy.
+  std::unordered_set<std::uint64_t> settled_;
+  long long skipped_settled_ = 0;
 };
 
 // The barrier energy of v's star with v at p: sum of (1/mean_ratio)^exponent, +inf if any tet is not
