@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/ops/quality_flips.h"
+#include "core/ops/touch_clock.h"
 #include "core/quality/mesh_quality.h"
 #include "mesh_builders.h"
 #include "mesh_checks.h"
@@ -66,4 +67,20 @@ TEST_CASE("quality flips on a refined ball never lower the minimum and keep it v
   CHECK(min_mean_ratio(m) >= before);
   CHECK(m.total_volume() == Approx(volume));
   INFO("flips " << s.total());
+}
+
+TEST_CASE("touch clock: a failed try stands until an operator touches one of its vertices", "[flips]") {
+  TetMesh m = test::two_tets_sharing_face();
+  TouchClock clock(m.num_vertices());
+  const std::uint64_t tried = clock.now();
+  CHECK(clock.untouched_since(m.tets[0], tried));
+  CHECK_FALSE(clock.untouched_since(m.tets[0], TouchClock::kNever));  // nothing remembered: try
+  clock.touch(m, {1});  // tet 1 shares three vertices with tet 0
+  CHECK_FALSE(clock.untouched_since(m.tets[0], tried));
+  CHECK(clock.untouched_since(m.tets[0], clock.now()));  // a try after the touch stands
+  const Tet& upper = m.tets[1];
+  int apex = -1;  // tet 1's vertex that tet 0 lacks
+  for (int u : upper) if (m.local_index(0, u) < 0) apex = u;
+  CHECK_FALSE(clock.untouched_since({apex}, tried));
+  CHECK_FALSE(clock.untouched_since({m.num_vertices()}, clock.now()));  // a vertex it never saw: try
 }

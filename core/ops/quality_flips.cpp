@@ -5,6 +5,7 @@
 
 #include "core/ops/flips.h"
 #include "core/ops/local_topology.h"
+#include "core/ops/touch_clock.h"
 #include "core/quality/tet_quality.h"
 
 namespace advol {
@@ -26,8 +27,20 @@ double min_shape(const TetMesh& m, const std::vector<int>& tets) {
   return q;
 }
 
-// Tries the flips around tet t; returns true if one was applied.
-bool improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipStats& s) {
+struct FlipTry {
+  OpResult applied;        // the flip made, if any
+  bool refused = false;    // a flip with enough gain was refused: its duplicate checks look beyond t's stars
+};
+
+// Tries the flips around tet t; returns the first one applied.
+FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipStats& s) {
+  FlipTry out;
+  // Keeps a flip's result: true when it was applied (the caller stops there).
+  auto took = [&out](OpResult r) {
+    if (!r) { out.refused = true; return false; }
+    out.applied = std::move(r);
+    return true;
+  };
   const Tet v = m.tets[t];
   for (const auto& e : kTetEdge) {
     const int a = v[e[0]], b = v[e[1]];
@@ -39,12 +52,12 @@ bool improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipS
     if (r.tets.size() == 3) {
       const int x = r.ring[0], y = r.ring[1], z = r.ring[2];
       const double after = std::min(shape(m, x, y, z, a), shape(m, x, y, z, b));
-      if (after > before + o.min_gain && flip_32(m, a, b)) { ++s.flips_32; return true; }
+      if (after > before + o.min_gain && took(flip_32(m, a, b))) { ++s.flips_32; return out; }
     } else if (r.tets.size() == 4) {
       for (int k = 0; k < 2; ++k) {
         const int c = r.ring[k], d = r.ring[k + 2], p = r.ring[k + 1], q = r.ring[(k + 3) % 4];
         const double after = std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)});
-        if (after > before + o.min_gain && flip_44(m, a, b, c, d)) { ++s.flips_44; return true; }
+        if (after > before + o.min_gain && took(flip_44(m, a, b, c, d))) { ++s.flips_44; return out; }
       }
     }
   }
@@ -58,23 +71,33 @@ bool improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipS
     if (q < 0 || edge_exists(m, p, q)) continue;
     const double before = std::min(tet_shape(m, t), tet_shape(m, n));
     const double after = std::min({shape(m, f[0], f[1], p, q), shape(m, f[1], f[2], p, q), shape(m, f[2], f[0], p, q)});
-    if (after > before + o.min_gain && flip_23(m, t, i)) { ++s.flips_23; return true; }
+    if (after > before + o.min_gain && took(flip_23(m, t, i))) { ++s.flips_23; return out; }
   }
-  return false;
+  return out;
 }
 
 }  // namespace
 
 QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o) {
   QualityFlipStats s;
+  // A tet whose try found no flip is tried again only once a flip touched one of its vertices.
+  TouchClock clock(mesh.num_vertices());
+  std::vector<std::uint64_t> failed_at(mesh.tets.size(), TouchClock::kNever);
   for (int pass = 0; pass < o.max_passes; ++pass) {
     ++s.passes;
     const long long before = s.total();
     std::vector<int> bad;
     for (int t = 0; t < mesh.tet_slots(); ++t)
       if (mesh.alive(t) && tet_shape(mesh, t) < o.threshold) bad.push_back(t);
-    for (int t : bad)
-      if (mesh.alive(t) && tet_shape(mesh, t) < o.threshold) improve_around(mesh, t, o, s);
+    failed_at.resize(mesh.tets.size(), TouchClock::kNever);  // 2-3 flips add slots
+    for (int t : bad) {
+      if (!mesh.alive(t) || !(tet_shape(mesh, t) < o.threshold)) continue;
+      if (clock.untouched_since(mesh.tets[t], failed_at[t])) continue;  // nothing around it changed
+      const std::uint64_t when = clock.now();
+      const FlipTry f = improve_around(mesh, t, o, s);
+      if (f.applied) clock.touch(mesh, f.applied.new_tets);
+      failed_at[t] = f.applied || f.refused ? TouchClock::kNever : when;
+    }
     if (s.total() == before) break;
   }
   return s;

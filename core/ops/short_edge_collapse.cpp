@@ -4,9 +4,11 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 #include "core/ops/edge_collapse.h"
+#include "core/ops/touch_clock.h"
 #include "core/quality/tet_quality.h"
 
 namespace advol {
@@ -81,6 +83,11 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
   if (!(min_edge_length > 0) || !(max_edge_length > min_edge_length) || !std::isfinite(max_edge_length))
     throw std::invalid_argument("collapse_short_edges: need 0 < min_edge_length < max_edge_length, finite");
   ShortEdgeCollapseStats s;
+  // An edge whose collapse was refused is tried again only once a collapse touched one of its ends
+  // (the verdict depends on the two stars alone); until then the same refusal is counted again.
+  TouchClock clock(mesh.num_vertices());
+  struct Refused { std::uint64_t when; long long ShortEdgeCollapseStats::*counter; };
+  std::unordered_map<std::uint64_t, Refused> refused;
   for (int pass = 0; pass < o.max_passes; ++pass) {
     const std::vector<ShortEdge> candidates = short_edges(mesh, min_length);
     if (candidates.empty()) break;
@@ -95,6 +102,12 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       if (!is_short(mesh, a, b, min_length)) continue;
       const bool a_boundary = on_boundary[a], b_boundary = on_boundary[b];
       if (a_boundary && b_boundary) { ++s.skipped_boundary; continue; }
+      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+      if (const auto it = refused.find(key); it != refused.end() && clock.untouched_since({a, b}, it->second.when)) {
+        ++(s.*(it->second.counter));
+        continue;
+      }
+      const std::uint64_t when = clock.now();
       // (keep, remove) directions that leave the boundary alone: only an interior vertex goes.
       std::vector<std::array<int, 2>> directions;
       if (!b_boundary) directions.push_back({a, b});
@@ -119,21 +132,23 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
         return collapse_keeps_manifold(mesh, r.direction[0], r.direction[1], r.plan);
       });
       if (winner != acceptable.end()) {
+        clock.touch(mesh, winner->plan.old_tets);
         apply_edge_collapse(mesh, winner->plan);
         ++s.collapses;
         continue;
       }
+      long long ShortEdgeCollapseStats::*counter = &ShortEdgeCollapseStats::refused_quality;
       if (!acceptable.empty()) {
-        ++s.refused_topology;
+        counter = &ShortEdgeCollapseStats::refused_topology;
       } else if (too_long) {
-        ++s.refused_length;
+        counter = &ShortEdgeCollapseStats::refused_length;
       } else if (last_refusal == OpRefusal::kWouldInvert) {
-        ++s.refused_inversion;
+        counter = &ShortEdgeCollapseStats::refused_inversion;
       } else if (last_refusal != OpRefusal::kNone) {
-        ++s.refused_topology;
-      } else {
-        ++s.refused_quality;
+        counter = &ShortEdgeCollapseStats::refused_topology;
       }
+      ++(s.*counter);
+      refused[key] = {when, counter};
     }
     if (s.collapses == before) break;
   }
