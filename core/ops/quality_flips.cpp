@@ -68,10 +68,13 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     const int p = v[i];
     int q = -1;
     for (int u : m.tets[n]) if (u != f[0] && u != f[1] && u != f[2]) q = u;
-    if (q < 0 || edge_exists(m, p, q)) continue;
+    if (q < 0) continue;
     const double before = std::min(tet_shape(m, t), tet_shape(m, n));
     const double after = std::min({shape(m, f[0], f[1], p, q), shape(m, f[1], f[2], p, q), shape(m, f[2], f[0], p, q)});
-    if (after > before + o.min_gain && took(flip_23(m, t, i))) { ++s.flips_23; return out; }
+    if (!(after > before + o.min_gain)) continue;
+    // An edge p-q elsewhere would be duplicated: a walk of p's star, so only for a flip worth making.
+    if (edge_exists(m, p, q)) continue;
+    if (took(flip_23(m, t, i))) { ++s.flips_23; return out; }
   }
   return out;
 }
