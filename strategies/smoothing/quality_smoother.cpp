@@ -119,7 +119,9 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       ++skipped_settled_;
       continue;
     }
-    bool guard_refused = false, moved_at_all = false;
+    // Set once a trial step lowers the energy: from then on the guard decides, and its verdict
+    // depends on the rest of the mesh, which the signature does not cover.
+    bool lowered_energy = false;
     if (on_front && options_.front_fairing > 0) {
       const std::vector<int> ring = boundary.boundary_neighbours(v);
       Vec3 mean = Vec3::Zero();
@@ -162,24 +164,23 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       for (int k = 0; k <= options_.line_search_halvings && !moved; ++k, alpha *= 0.5) {
         const Vec3 cand = constrain(x + alpha * dir);
         if (star_energy(mesh, star, v, cand, p_exp) >= e0) continue;
+        lowered_energy = true;
         if (keep_offset) {
           // The guard's own bisection would cut straight from x toward cand, off the offset surface
           // (toward T wherever T is concave); here a refused step is halved along the surface instead.
           if (cand == x) break;
-          if (!guard.place(v, cand, TargetCheck::kNoCrossing)) { guard_refused = true; continue; }
+          if (!guard.place(v, cand, TargetCheck::kNoCrossing)) continue;
           ++stats.accepted;
           moved = true;
           break;
         }
         const MoveOutcome o = guard.move(v, cand, on_boundary ? TargetCheck::kNoCrossing : TargetCheck::kNone, stats);
         moved = o != MoveOutcome::kUndone;
-        if (!moved) { guard_refused = true; break; }  // refused for a reason the energy cannot see (intersection): give up here
+        if (!moved) break;  // refused for a reason the energy cannot see (intersection): give up here
       }
-      moved_at_all = moved_at_all || moved;
       if (!moved) break;
     }
-    // A refusal by the guard depends on the rest of the mesh, which the signature does not cover.
-    if (!on_front && !moved_at_all && !guard_refused) settled_.insert(signature);
+    if (!on_front && !lowered_energy) settled_.insert(signature);
   }
   return stats;
 }
