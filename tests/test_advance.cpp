@@ -453,9 +453,10 @@ TEST_CASE("the worst-tet relaxation raises the worst tet of a dented star and ke
 struct BumpedSphereTarget : ClosestPointQuery {
   Vec3 peak;
   double height = 1;
+  double radius_rad = M_PI / 6;  // the bump's angular radius
   ClosestPoint closest(const Vec3& p) const override {
     const Vec3 u = p / p.norm();
-    const double r = u.dot(peak) > std::cos(M_PI / 6) ? height : 1.0;
+    const double r = u.dot(peak) > std::cos(radius_rad) ? height : 1.0;
     ClosestPoint c;
     c.point = r * u;
     c.distance = std::abs(p.norm() - r);
@@ -491,6 +492,51 @@ TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets 
   const ReachTargetStats s = reach_target(m, guard, bump, no_smoothing, o);
   CHECK(s.relaxed_pulls > 0);
   CHECK(bump.closest(m.positions[v]).distance <= 0.05);
+  CHECK(all_positive(m));
+  REQUIRE(m.check_invariants().ok);
+  CHECK(mesh_quality(m).scaled_jacobian.min >= 0.4);
+}
+
+// Boundary faces of m whose centroid is farther than `distance` from `target`.
+int faces_away(const TetMesh& m, const ClosestPointQuery& target, double distance) {
+  int n = 0;
+  for (const BoundaryFace& f : m.boundary_faces()) {
+    const std::array<int, 3> t = m.face_vertices(f.tet, f.local);
+    if (target.closest((m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0).distance > distance) ++n;
+  }
+  return n;
+}
+
+TEST_CASE("a boundary face whose middle the floored split leaves away from T reaches it when the tets around the new vertex are relaxed", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);
+  const AabbTree tree(face_boxes(far_target));
+  NoSmoothing no_smoothing;
+  TetMesh m = test::tet_ball(2);  // min scaled Jacobian 0.408
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  // A narrow bump of T (7 degrees, 10% high) over the middle of boundary edge 13-108, clear of every
+  // vertex (found by trying the ball's boundary edges in order: for this one the floor 0.4 refuses
+  // the split of the edge onto T).
+  BumpedSphereTarget bump;
+  bump.peak = (0.5 * (m.positions[13] + m.positions[108])).normalized();
+  bump.height = 1.1;
+  bump.radius_rad = 0.12;
+  for (int v : guard.boundary().boundary_vertices()) REQUIRE(bump.closest(m.positions[v]).distance < 1e-12);
+  ReachTargetOptions o;
+  o.pull.min_distance = 0.05;
+  o.pull.min_scaled_jacobian = 0.4;
+  o.rounds = 2;
+  o.face_distance = 0.1;
+  o.relax_face_distance = 0.3;
+  REQUIRE(faces_away(m, bump, o.face_distance) > 0);
+  TetMesh plain_mesh = m;
+  MoveGuard plain_guard(plain_mesh, far_target, tree, 0.5, GuardOptions{8});
+  reach_target(plain_mesh, plain_guard, bump, no_smoothing, o);
+  REQUIRE(faces_away(plain_mesh, bump, o.face_distance) > 0);
+
+  o.relax_stragglers = true;
+  const ReachTargetStats s = reach_target(m, guard, bump, no_smoothing, o);
+  CHECK(s.relaxed_splits > 0);
+  CHECK(faces_away(m, bump, o.face_distance) == 0);
   CHECK(all_positive(m));
   REQUIRE(m.check_invariants().ok);
   CHECK(mesh_quality(m).scaled_jacobian.min >= 0.4);

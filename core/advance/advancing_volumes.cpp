@@ -227,6 +227,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.frozen_pulls += s.pulls;
     result.far_face_splits += s.face_splits;
     result.relaxed_pulls += s.relaxed_pulls;
+    result.relaxed_splits += s.relaxed_splits;
   }
   if (o.final_peel_below_sj > 0) {
     result.final_peels = peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;

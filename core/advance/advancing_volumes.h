@@ -66,7 +66,8 @@ struct AdvanceOptions {
   // their star is best (core/advance/worst_tet_relaxation.h). Off in the thesis.
   bool relax_worst_tets = false;
   // With the frozen pull: vertices it left away from T get a second try, pulled with the guard
-  // alone and the tets around them relaxed, kept only if those keep the floors (reach_target.h).
+  // alone and the tets around them relaxed, kept only if those keep the floors; so do faces whose
+  // middle it left away from T (with split_far_faces), split at the midpoint (reach_target.h).
   bool relax_stragglers = false;
   GuardOptions guard;
 };
@@ -111,6 +112,7 @@ struct AdvanceResult {
   long long final_peels = 0;
   WorstTetRelaxationStats worst_tet_relaxation;
   long long relaxed_pulls = 0;
+  long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
   double seconds = 0;
 };
 

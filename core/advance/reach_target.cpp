@@ -121,35 +121,72 @@ std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets
   return {out.begin(), out.end()};
 }
 
-// A vertex the floored pull left away from T goes onto T as far as the guard alone allows, then the
-// tets around it (those touching its star) are relaxed (core/advance/worst_tet_relaxation.h); the
-// whole attempt is kept only if the vertex ends within the pull's reach and every tet the relaxed
-// vertices touch keeps the floor rule against its shape before, otherwise the mesh is put back.
-long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
-                               const ReachTargetOptions& o) {
-  const EdgeSizing local(1.0, mesh);
+// The step both second tries share: v goes to `target` as far as the guard alone allows, then the
+// tets around it (those touching its star) are relaxed (core/advance/worst_tet_relaxation.h). True if
+// v ends within `reach` of T and every tet the relaxed vertices touch keeps the floor rule, against
+// its shape before the move or, with absolute_floors, outright. The caller puts the mesh back if not.
+bool pull_and_relax(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, int v, const Vec3& target,
+                    double reach, const WorstTetRelaxation& relaxation, bool absolute_floors) {
+  const BoundaryProjection& floors = relaxation.floors;
+  const std::vector<int> around = tets_touching(mesh, mesh.vertex_star(v));
+  const std::vector<int> checked = tets_touching(mesh, around);
+  std::vector<FloorShape> before(checked.size());  // a default shape makes the floors absolute
+  if (!absolute_floors)
+    for (size_t i = 0; i < checked.size(); ++i) before[i] = floor_shape(mesh, checked[i], -1, Vec3::Zero(), floors);
+  if (guard.move(v, target, TargetCheck::kNone) == MoveOutcome::kUndone) return false;
+  if (closest.closest(mesh.positions[v]).distance > reach) return false;
+  relax_worst_tets_among(mesh, guard, closest, around, relaxation);
+  for (size_t i = 0; i < checked.size(); ++i)
+    if (!keeps_floor(before[i], floor_shape(mesh, checked[i], -1, Vec3::Zero(), floors), floors)) return false;
+  return true;
+}
+
+WorstTetRelaxation relaxation_for(const ReachTargetOptions& o) {
   WorstTetRelaxation relaxation;
   relaxation.floors = o.pull;
   relaxation.max_face_distance = o.relax_face_distance;
+  return relaxation;
+}
+
+// A vertex the floored pull left away from T gets a second try (pull_and_relax, floors against the
+// tets' shapes before); otherwise the mesh is put back.
+long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
+                               const ReachTargetOptions& o) {
+  const EdgeSizing local(1.0, mesh);
+  const WorstTetRelaxation relaxation = relaxation_for(o);
   long long kept = 0;
   const std::vector<int> boundary_vertices = guard.boundary().boundary_vertices();  // a copy: rebuilds below
   for (int v : boundary_vertices) {
     const ClosestPoint c = closest.closest(mesh.positions[v]);
     const double reach = o.pull.min_distance * local.at_vertex(v);
     if (c.distance <= reach || c.distance > o.pull.max_distance * local.at_vertex(v)) continue;
-    const std::vector<int> around = tets_touching(mesh, mesh.vertex_star(v));
-    const std::vector<int> checked = tets_touching(mesh, around);
-    std::vector<FloorShape> before(checked.size());
-    for (size_t i = 0; i < checked.size(); ++i) before[i] = floor_shape(mesh, checked[i], -1, Vec3::Zero(), o.pull);
     const TetMesh snapshot = mesh;
-    bool keep = guard.move(v, c.point, TargetCheck::kNone) != MoveOutcome::kUndone &&
-                closest.closest(mesh.positions[v]).distance <= reach;
-    if (keep) {
-      relax_worst_tets_among(mesh, guard, closest, around, relaxation);
-      for (size_t i = 0; i < checked.size() && keep; ++i)
-        keep = keeps_floor(before[i], floor_shape(mesh, checked[i], -1, Vec3::Zero(), o.pull), o.pull);
-    }
-    if (keep) { ++kept; continue; }
+    if (pull_and_relax(mesh, guard, closest, v, c.point, reach, relaxation, false)) { ++kept; continue; }
+    mesh = snapshot;
+    guard.rebuild();
+  }
+  return kept;
+}
+
+// A face still away from T after the rounds, whose edge's split onto T failed the floors (T curves
+// tighter than l under it: the new vertex flattens the tets below), gets a second try like a
+// straggler: its longest edge is split at the midpoint and the new vertex goes onto T by
+// pull_and_relax, with absolute floors (most of the tets are new); otherwise the mesh is put back.
+long long split_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
+                                const ReachTargetOptions& o) {
+  const WorstTetRelaxation relaxation = relaxation_for(o);
+  long long kept = 0;
+  const std::set<std::pair<int, int>> edges = edges_of_far_faces(mesh, guard.boundary(), closest, o.face_distance);
+  for (const auto& [a, b] : edges) {
+    if (mesh.edge_shell(a, b).empty()) continue;  // no longer an edge: an earlier split here cut it
+    const Vec3 target = closest.closest(0.5 * (mesh.positions[a] + mesh.positions[b])).point;
+    const TetMesh snapshot = mesh;
+    const OpResult split = split_edge(mesh, a, b);
+    if (!split.applied) continue;
+    const int v = split.new_vertex;
+    guard.rebuild();
+    const double reach = o.pull.min_distance * EdgeSizing(1.0, mesh).at_vertex(v);
+    if (pull_and_relax(mesh, guard, closest, v, target, reach, relaxation, true)) { ++kept; continue; }
     mesh = snapshot;
     guard.rebuild();
   }
@@ -176,6 +213,12 @@ ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPoin
     smooth_keeping_floor(mesh, guard, smoother, o.pull);
   }
   if (o.relax_stragglers) stats.relaxed_pulls = pull_with_relaxation(mesh, guard, closest, o);
+  // The halves of a split face may still be away from T: split again while splits are kept.
+  for (int round = 0; round < o.rounds && o.relax_stragglers && o.face_distance > 0; ++round) {
+    const long long kept = split_with_relaxation(mesh, guard, closest, o);
+    stats.relaxed_splits += kept;
+    if (kept == 0) break;
+  }
   return stats;
 }
 

@@ -27,7 +27,9 @@ struct ReachTargetOptions {
   // After the rounds: each vertex still away from T is pulled onto it with the guard alone and the
   // tets around it relaxed toward pull's floors (core/advance/worst_tet_relaxation.h, with boundary
   // faces kept within relax_face_distance, absolute, of T); kept only where they all keep the floor
-  // rule (see pull_with_relaxation in reach_target.cpp).
+  // rule (see pull_with_relaxation in reach_target.cpp). Then, if face_distance > 0, each face still
+  // away from T has its longest edge split at the midpoint and the new vertex pulled onto T the same
+  // way (split_with_relaxation), for up to `rounds` rounds while splits are kept.
   bool relax_stragglers = false;
   double relax_face_distance = 0;
 };
@@ -36,6 +38,7 @@ struct ReachTargetStats {
   MoveStats pulls;
   long long face_splits = 0;
   long long relaxed_pulls = 0;
+  long long relaxed_splits = 0;  // far faces' edges split onto T by the second try
 };
 
 ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, Smoother& smoother,

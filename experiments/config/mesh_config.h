@@ -35,7 +35,7 @@ struct MeshConfig {
   bool split_far_faces = false;         // with the pull: split faces whose middle stays away from T
   double final_peel_below_sj = 0;       // last: peel flat two- and three-face boundary tets near T; 0: off (thesis)
   bool relax_worst_tets = false;        // very last: max-min moves for the vertices of tets under the pull's floors
-  bool relax_stragglers = false;        // with the frozen pull: a second try with the tets around relaxed
+  bool relax_stragglers = false;        // with the frozen pull: a second try with the tets around relaxed (vertices and far faces)
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

@@ -202,6 +202,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"far_face_splits", result.far_face_splits},
       {"final_peels", result.final_peels},
       {"relaxed_pulls", result.relaxed_pulls},
+      {"relaxed_splits", result.relaxed_splits},
       {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
                                 {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
                                 {"moves", result.worst_tet_relaxation.moves}}},
