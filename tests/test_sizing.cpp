@@ -7,6 +7,7 @@
 #include "experiments/config/mesh_config.h"
 #include "mesh_builders.h"
 #include "strategies/registry.h"
+#include "strategies/start/icosphere_start.h"
 #include "strategies/sizing/thickness_sizing.h"
 #include "strategies/target/embree_target.h"
 
@@ -86,4 +87,31 @@ TEST_CASE("sizing: the config names the strategy, fills in its options and refus
   CHECK_THROWS_AS(parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "thickness", "cels": 3}})")), InputError);
   CHECK_THROWS_AS(parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "feature"}})")), InputError);
   CHECK_THROWS_AS(parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "thickness", "min_scale": 0}})")), InputError);
+}
+
+TEST_CASE("sizing: where T curves too tightly for chords of length l, the local length follows its curvature", "[sizing]") {
+  const TriMesh t = unit_icosphere(4);  // radius 1, edges about 0.08
+  const double l = 0.4;
+  // Within l/2 of a vertex the unit sphere leaves its tangent plane by at most (l/2)^2 / 2 = 0.02
+  // (up to 15% more: the icosphere's faces are chords, inside the sphere, and its area-weighted
+  // vertex normals are not quite radial).
+  const std::vector<double> h = vertex_flatness_deviation(t, 0.5 * l);
+  CHECK(*std::max_element(h.begin(), h.end()) <= 0.023);
+  CHECK(*std::min_element(h.begin(), h.end()) >= 0.01);
+  const EmbreeTarget rays(t);
+  ThicknessSizingOptions o;
+  o.min_scale = 0.1;
+  SECTION("ignored by default: the ball is thicker than 2 l") { CHECK(ThicknessSizing(t, rays, l, o).refined_fraction() == 0.0); }
+  SECTION("a chord may stray 0.005: the length near T is about l sqrt(0.005 / 0.02) = l / 2, and l deep inside") {
+    o.max_chord_deviation = 0.005 / l;
+    const ThicknessSizing sizing(t, rays, l, o);
+    for (const Vec3& p : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0.6, 0, 0.8)}) {
+      INFO(p.transpose());
+      CHECK(sizing.scale_at(0.99 * p) >= 0.45);
+      CHECK(sizing.scale_at(0.99 * p) <= 0.6);
+    }
+    CHECK(sizing.scale_at(Vec3::Zero()) == 1.0);
+    o.max_chord_deviation = 0.03 / l;  // more than the sphere's 0.02: no effect
+    CHECK(ThicknessSizing(t, rays, l, o).refined_fraction() == 0.0);
+  }
 }

@@ -415,7 +415,8 @@ TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoo
   for (const auto& s : known_strategies())
     if (s.family == "sizing") known_sizings.insert(s.name);
   CHECK(sizings == known_sizings);  // every sizing strategy side by side
-  CHECK(sizing.cells.size() == 35 * known_sizings.size());
+  // uniform, and thickness without and with its curvature term
+  CHECK(sizing.cells.size() == 35 * 3);
 }
 
 TEST_CASE("advol report draws curves, histograms and cut-aways from a finished sweep", "[report]") {

@@ -6,6 +6,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/advance/move_guard.h"  // face_boxes
+#include "core/geometry/aabb_tree.h"
+
 namespace advol {
 
 ThicknessSizingOptions ThicknessSizingOptions::read(JsonOptions& in) {
@@ -13,6 +16,7 @@ ThicknessSizingOptions ThicknessSizingOptions::read(JsonOptions& in) {
   o.cells_across = in.number("cells_across", o.cells_across, 1.0, 20.0);
   o.min_scale = in.number("min_scale", o.min_scale, 0.01, 1.0);
   o.gradation = in.number("gradation", o.gradation, 0.05, 10.0);
+  o.max_chord_deviation = in.number("max_chord_deviation", o.max_chord_deviation, 0.0, 1.0);
   return o;
 }
 
@@ -65,6 +69,40 @@ std::vector<double> vertex_thickness(const TriMesh& target, const RayCaster& ray
   return thickness;
 }
 
+std::vector<double> vertex_flatness_deviation(const TriMesh& target, double radius) {
+  const std::vector<Vec3> normals = vertex_normals(target);
+  const AabbTree tree(face_boxes(target));
+  std::vector<double> deviation(target.vertices.size(), 0.0);
+  const double r2 = radius * radius;
+  tbb::parallel_for(size_t(0), target.vertices.size(), [&](size_t v) {
+    const Vec3& p = target.vertices[v];
+    const Vec3& n = normals[v];
+    Box3 query;
+    query.extend(p);
+    double h = 0;
+    // T is flat on each face, so the farthest point of a face within the ball is one of its corners
+    // in the ball or, near enough (T's faces may be larger than the ball), where an edge leaves it.
+    tree.for_each_overlap(query.inflated(radius), [&](int f) {
+      const Tri& tri = target.faces[f];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 a = target.vertices[tri[k]] - p, b = target.vertices[tri[(k + 1) % 3]] - p;
+        const bool a_in = a.squaredNorm() <= r2;
+        if (a_in) h = std::max(h, std::abs(a.dot(n)));
+        if (a_in == (b.squaredNorm() <= r2)) continue;
+        // |a + t (b - a)| = radius for the t in [0, 1] where the edge crosses the sphere.
+        const Vec3 d = b - a;
+        const double qa = d.squaredNorm(), qb = 2 * a.dot(d), qc = a.squaredNorm() - r2;
+        const double root = std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc));
+        const double t = a_in ? (-qb + root) / (2 * qa) : (-qb - root) / (2 * qa);
+        h = std::max(h, std::abs((a + std::clamp(t, 0.0, 1.0) * d).dot(n)));
+      }
+      return true;
+    });
+    deviation[v] = h;
+  });
+  return deviation;
+}
+
 ThicknessSizing::ThicknessSizing(const TriMesh& target, const RayCaster& rays, double l, ThicknessSizingOptions o) {
   // Cells of l/2 (no finer than 1/160 of the largest extent: the sizes are smooth by construction).
   const Box3 box = target.bounding_box();
@@ -94,7 +132,25 @@ ThicknessSizing::ThicknessSizing(const TriMesh& target, const RayCaster& rays, d
           if ((q - p).norm() <= r + cell_) node(i, j, k) = std::min(node(i, j, k), static_cast<float>(s));
         }
   }
+  if (o.max_chord_deviation > 0) splat_curvature(target, l, o);
   grade(o.gradation * cell_ / l);
+}
+
+void ThicknessSizing::splat_curvature(const TriMesh& target, double l, const ThicknessSizingOptions& o) {
+  // Each curved vertex's scale goes to the grid nodes of its cell's neighbourhood (a curvature
+  // radius is a property of the surface near the vertex, not of a cross-section).
+  const std::vector<double> h = vertex_flatness_deviation(target, 0.5 * l);
+  for (size_t v = 0; v < target.vertices.size(); ++v) {
+    if (!(h[v] > o.max_chord_deviation * l)) continue;
+    const float s = static_cast<float>(std::max(o.min_scale, std::sqrt(o.max_chord_deviation * l / h[v])));
+    const Vec3& p = target.vertices[v];
+    int lo[3];
+    for (int a = 0; a < 3; ++a) lo[a] = std::clamp(static_cast<int>(std::floor((p[a] - origin_[a]) / cell_)), 0, dims_[a] - 2);
+    for (int c = 0; c < 8; ++c) {
+      float& n = node(lo[0] + (c & 1), lo[1] + ((c >> 1) & 1), lo[2] + ((c >> 2) & 1));
+      n = std::min(n, s);
+    }
+  }
 }
 
 void ThicknessSizing::grade(double per_cell) {

@@ -5,6 +5,12 @@
 // the local length is thickness / cells_across, at least min_scale * l and at most l, splatted onto a
 // grid over T's box around each vertex and then graded (it grows by at most `gradation` per unit of
 // distance) so sizes change gently. Looked up trilinearly.
+//
+// With max_chord_deviation > 0 the length also shrinks where T curves too tightly for chords of
+// length l: a chord of length L strays from T by about h (L / l)^2, where h is how far T leaves its
+// tangent plane within l/2 of the vertex (on a sphere of radius R both are the sagitta l^2 / 8R), so
+// the local length there is l sqrt(max_chord_deviation * l / h), within [min_scale * l, l]. At a
+// crease h is large and the length drops to min_scale * l along it.
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -19,15 +25,20 @@ struct ThicknessSizingOptions {
   double cells_across = 2.0;  // edges across the thickness of a thin part
   double min_scale = 0.25;    // floor of the local length, as a fraction of l
   double gradation = 0.3;     // the local length grows by at most this much per unit of distance
+  double max_chord_deviation = 0;  // fraction of l a boundary chord may stray from T (0: curvature ignored)
   static ThicknessSizingOptions read(JsonOptions& in);
   nlohmann::json to_json() const {
-    return {{"cells_across", cells_across}, {"min_scale", min_scale}, {"gradation", gradation}};
+    return {{"cells_across", cells_across}, {"min_scale", min_scale}, {"gradation", gradation},
+            {"max_chord_deviation", max_chord_deviation}};
   }
 };
 
 // T's thickness at each of its vertices: the median distance along rays cast inward from the vertex
 // (its normal and a cone of 30 degrees around it) to where they leave T; +inf where no ray hits.
 std::vector<double> vertex_thickness(const TriMesh& target, const RayCaster& rays);
+// How far T leaves the tangent plane of each of its vertices within `radius` of it: the largest
+// |(q - p) . n| over the points q of T that near (its vertices, and where its edges leave the ball).
+std::vector<double> vertex_flatness_deviation(const TriMesh& target, double radius);
 
 class ThicknessSizing : public SizingField {
  public:
@@ -41,6 +52,7 @@ class ThicknessSizing : public SizingField {
   float& node(int i, int j, int k) { return scale_[(static_cast<size_t>(k) * dims_[1] + j) * dims_[0] + i]; }
   float node(int i, int j, int k) const { return scale_[(static_cast<size_t>(k) * dims_[1] + j) * dims_[0] + i]; }
   void grade(double per_cell);
+  void splat_curvature(const TriMesh& target, double l, const ThicknessSizingOptions& o);
 
   Vec3 origin_;
   double cell_ = 1;
