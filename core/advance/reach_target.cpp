@@ -12,14 +12,22 @@
 namespace advol {
 namespace {
 
-// The longest edge of every boundary face whose centroid is farther than `distance` from T.
+// The longest edge of every boundary face whose centroid is farther than `distance` from T; with
+// corner_reach > 0, only of those whose corners are all within corner_reach (times the local size)
+// of T.
 std::set<std::pair<int, int>> edges_of_far_faces(const TetMesh& mesh, const BoundaryIndex& boundary,
-                                                 const ClosestPointQuery& closest, double distance) {
+                                                 const ClosestPointQuery& closest, double distance,
+                                                 double corner_reach = 0) {
+  const EdgeSizing local(1.0, mesh);
   std::set<std::pair<int, int>> edges;
   for (int f = 0; f < boundary.num_faces(); ++f) {
     const Tri& t = boundary.face(f);
     const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
     if (closest.closest(centroid).distance <= distance) continue;
+    if (corner_reach > 0 && std::any_of(t.begin(), t.end(), [&](int u) {
+          return closest.closest(mesh.positions[u]).distance > corner_reach * local.at_vertex(u);
+        }))
+      continue;
     int longest = 0;
     double length = -1;
     for (int k = 0; k < 3; ++k) {
@@ -172,11 +180,14 @@ long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPoi
 // tighter than l under it: the new vertex flattens the tets below), gets a second try like a
 // straggler: its longest edge is split at the midpoint and the new vertex goes onto T by
 // pull_and_relax, with absolute floors (most of the tets are new); otherwise the mesh is put back.
+// Only faces with every corner on T: beside a vertex frozen away from T the splits only add vertices
+// (tables at l = 2%: 220-300 kept each, mean SJ 0.60 -> 0.58, none of those faces brought to T).
 long long split_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                 const ReachTargetOptions& o) {
   const WorstTetRelaxation relaxation = relaxation_for(o);
   long long kept = 0;
-  const std::set<std::pair<int, int>> edges = edges_of_far_faces(mesh, guard.boundary(), closest, o.face_distance);
+  const std::set<std::pair<int, int>> edges =
+      edges_of_far_faces(mesh, guard.boundary(), closest, o.face_distance, o.pull.min_distance);
   for (const auto& [a, b] : edges) {
     if (mesh.edge_shell(a, b).empty()) continue;  // no longer an edge: an earlier split here cut it
     const Vec3 target = closest.closest(0.5 * (mesh.positions[a] + mesh.positions[b])).point;
