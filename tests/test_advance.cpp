@@ -466,15 +466,29 @@ struct BumpedSphereTarget : ClosestPointQuery {
   ClosestPoint closest_within(const Vec3& p, double) const override { return closest(p); }
 };
 
-TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets around it are relaxed", "[advance]") {
+// The tet ball (min scaled Jacobian 0.408) under a guard whose T is far away; reach_target's tests
+// give it their own bumped target.
+struct BallForReachTarget {
   const TriMesh far_target = sphere_surface(100);
-  const AabbTree tree(face_boxes(far_target));
+  const AabbTree tree{face_boxes(far_target)};
   NoSmoothing no_smoothing;
-  TetMesh m = test::tet_ball(2);  // min scaled Jacobian 0.408
-  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  TetMesh m = test::tet_ball(2);
+  MoveGuard guard{m, far_target, tree, 0.5, GuardOptions{8}};
+  // A copy of the ball as it is now, after reach_target toward `target` with `o`.
+  TetMesh reached_copy(const ClosestPointQuery& target, const ReachTargetOptions& o) {
+    TetMesh copy = m;
+    MoveGuard copy_guard(copy, far_target, tree, 0.5, GuardOptions{8});
+    reach_target(copy, copy_guard, target, no_smoothing, o);
+    return copy;
+  }
+};
+
+TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets around it are relaxed", "[advance]") {
+  BallForReachTarget ball;
+  TetMesh& m = ball.m;
   // T bulges 15% out over one boundary vertex (found by trying the ball's boundary vertices in order:
   // for this one the floor 0.4 stops the plain pull short of T).
-  const int v = guard.boundary().boundary_vertices()[14];
+  const int v = ball.guard.boundary().boundary_vertices()[14];
   BumpedSphereTarget bump;
   bump.peak = m.positions[v].normalized();
   bump.height = 1.15;
@@ -483,13 +497,10 @@ TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets 
   o.pull.min_scaled_jacobian = 0.4;
   o.rounds = 2;
   o.relax_face_distance = 0.1;
-  TetMesh plain_mesh = m;
-  MoveGuard plain_guard(plain_mesh, far_target, tree, 0.5, GuardOptions{8});
-  reach_target(plain_mesh, plain_guard, bump, no_smoothing, o);
-  REQUIRE(bump.closest(plain_mesh.positions[v]).distance > 0.05);
+  REQUIRE(bump.closest(ball.reached_copy(bump, o).positions[v]).distance > 0.05);
 
   o.relax_stragglers = true;
-  const ReachTargetStats s = reach_target(m, guard, bump, no_smoothing, o);
+  const ReachTargetStats s = reach_target(m, ball.guard, bump, ball.no_smoothing, o);
   CHECK(s.relaxed_pulls > 0);
   CHECK(bump.closest(m.positions[v]).distance <= 0.05);
   CHECK(all_positive(m));
@@ -508,11 +519,8 @@ int faces_away(const TetMesh& m, const ClosestPointQuery& target, double distanc
 }
 
 TEST_CASE("a boundary face whose middle the floored split leaves away from T reaches it when the tets around the new vertex are relaxed", "[advance]") {
-  const TriMesh far_target = sphere_surface(100);
-  const AabbTree tree(face_boxes(far_target));
-  NoSmoothing no_smoothing;
-  TetMesh m = test::tet_ball(2);  // min scaled Jacobian 0.408
-  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  BallForReachTarget ball;
+  TetMesh& m = ball.m;
   // A narrow bump of T (7 degrees, 10% high) over the middle of boundary edge 13-108, clear of every
   // vertex (found by trying the ball's boundary edges in order: for this one the floor 0.4 refuses
   // the split of the edge onto T).
@@ -520,7 +528,7 @@ TEST_CASE("a boundary face whose middle the floored split leaves away from T rea
   bump.peak = (0.5 * (m.positions[13] + m.positions[108])).normalized();
   bump.height = 1.1;
   bump.radius_rad = 0.12;
-  for (int v : guard.boundary().boundary_vertices()) REQUIRE(bump.closest(m.positions[v]).distance < 1e-12);
+  for (int v : ball.guard.boundary().boundary_vertices()) REQUIRE(bump.closest(m.positions[v]).distance < 1e-12);
   ReachTargetOptions o;
   o.pull.min_distance = 0.05;
   o.pull.min_scaled_jacobian = 0.4;
@@ -528,13 +536,10 @@ TEST_CASE("a boundary face whose middle the floored split leaves away from T rea
   o.face_distance = 0.1;
   o.relax_face_distance = 0.3;
   REQUIRE(faces_away(m, bump, o.face_distance) > 0);
-  TetMesh plain_mesh = m;
-  MoveGuard plain_guard(plain_mesh, far_target, tree, 0.5, GuardOptions{8});
-  reach_target(plain_mesh, plain_guard, bump, no_smoothing, o);
-  REQUIRE(faces_away(plain_mesh, bump, o.face_distance) > 0);
+  REQUIRE(faces_away(ball.reached_copy(bump, o), bump, o.face_distance) > 0);
 
   o.relax_stragglers = true;
-  const ReachTargetStats s = reach_target(m, guard, bump, no_smoothing, o);
+  const ReachTargetStats s = reach_target(m, ball.guard, bump, ball.no_smoothing, o);
   CHECK(s.relaxed_splits > 0);
   CHECK(faces_away(m, bump, o.face_distance) == 0);
   CHECK(all_positive(m));
