@@ -508,6 +508,55 @@ TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets 
   CHECK(mesh_quality(m).scaled_jacobian.min >= 0.4);
 }
 
+// Two bumps of the unit sphere (the first wins where they overlap).
+struct TwoBumpsTarget : ClosestPointQuery {
+  BumpedSphereTarget first, second;
+  ClosestPoint closest(const Vec3& p) const override {
+    const Vec3 u = p / p.norm();
+    return (u.dot(first.peak) > std::cos(first.radius_rad) ? first : second).closest(p);
+  }
+  ClosestPoint closest_within(const Vec3& p, double) const override { return closest(p); }
+};
+
+TEST_CASE("a straggler's reach is its local length in the mesh as it is after an earlier try was put back", "[advance]") {
+  BallForReachTarget ball;
+  TetMesh& m = ball.m;
+  // Half the global length everywhere, among other per-vertex arrays (as in a run): putting a failed
+  // try back reassigns them all, and a sizing read through the arrays of before would see another.
+  m.vertex_attributes.get_or_add("active", 0.0);
+  m.vertex_attributes.get_or_add("front", 0.0);
+  m.vertex_attributes.get_or_add(kSizeScaleAttribute, 0.5);
+  const std::vector<int> boundary = ball.guard.boundary().boundary_vertices();
+  // The first vertex (in the order the stragglers are tried) far from the straggler of the test
+  // above gets a bump so high that its try fails the floors and is put back.
+  const int late = boundary[14];
+  int early = -1;
+  for (int k = 0; k < 14 && early < 0; ++k)
+    if (m.positions[boundary[k]].normalized().dot(m.positions[late].normalized()) < 0) early = boundary[k];
+  REQUIRE(early >= 0);
+  TwoBumpsTarget target;
+  target.first.peak = m.positions[early].normalized();
+  target.first.height = 2.0;
+  target.second.peak = m.positions[late].normalized();
+  target.second.height = 1.2;
+  ReachTargetOptions o;
+  o.pull.min_distance = 0.2;
+  o.pull.min_scaled_jacobian = 0.4;
+  o.rounds = 1;
+  o.relax_face_distance = 0.1;
+  // The floored pull leaves it beyond its reach (0.2 x 0.5) but within the global one.
+  const double left = target.closest(ball.reached_copy(target, o).positions[late]).distance;
+  REQUIRE(left > 0.1);
+  REQUIRE(left <= 0.2);
+
+  o.relax_stragglers = true;
+  reach_target(m, ball.guard, target, ball.no_smoothing, o);
+  CHECK(target.closest(m.positions[early]).distance > 0.2);  // its try was put back
+  CHECK(target.closest(m.positions[late]).distance <= 0.1);
+  REQUIRE(m.check_invariants().ok);
+  CHECK(mesh_quality(m).scaled_jacobian.min >= 0.4);
+}
+
 // Boundary faces of m whose centroid is farther than `distance` from `target`.
 int faces_away(const TetMesh& m, const ClosestPointQuery& target, double distance) {
   int n = 0;
