@@ -151,6 +151,11 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     rep.seconds.smooth = since(t);
 
     t = Clock::now();
+    rep.ears = close_boundary_ears(mesh, guard, o.ear_closing);
+    result.ears_closed += rep.ears.closed;
+    rep.seconds.advance += since(t);
+
+    t = Clock::now();
     if (in.sizing) apply_sizing(mesh, *in.sizing);
     rep.refine = in.refinement.refine(mesh, o.target_edge_length);
     mesh.compact();

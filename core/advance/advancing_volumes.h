@@ -9,6 +9,7 @@
 #include "core/advance/boundary_projection.h"
 #include "core/advance/final_peel.h"
 #include "core/advance/fronts.h"
+#include "core/advance/ear_closing.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
 #include "core/advance/worst_tet_relaxation.h"
@@ -69,6 +70,9 @@ struct AdvanceOptions {
   // alone and the tets around them relaxed, kept only if those keep the floors; so do faces whose
   // middle it left away from T (with split_far_faces), split at the midpoint (reach_target.h).
   bool relax_stragglers = false;
+  // After each advance: concave creases where fronts meet are zipped shut by tets on their bottom
+  // edges (core/advance/ear_closing.h). Off (max_angle_deg 0) in the thesis.
+  EarClosing ear_closing;
   GuardOptions guard;
 };
 
@@ -88,6 +92,7 @@ struct IterationReport {
   MoveStats advance_moves, smooth_moves;
   MoveGuard::Refusals advance_refusals;  // why advance attempts were refused (each halving counts)
   RefineStats refine;
+  EarClosingStats ears;
 };
 
 // Receives every iteration; returns false from on_iteration to stop the run (timeout, SIGINT, ...).
@@ -113,6 +118,7 @@ struct AdvanceResult {
   WorstTetRelaxationStats worst_tet_relaxation;
   long long relaxed_pulls = 0;
   long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
+  long long ears_closed = 0;             // summed over the iterations
   double seconds = 0;
 };
 

@@ -87,19 +87,32 @@ bool MoveGuard::star_stays_positive(int v, const Vec3& p, const std::vector<int>
   return true;
 }
 
+bool MoveGuard::triangle_avoids_target(const Vec3& a, const Vec3& b, const Vec3& c) const {
+  Box3 box;
+  for (const Vec3* q : {&a, &b, &c}) box.extend(*q);
+  return target_tree_.for_each_overlap(box, [&](int g) {
+    const Tri& t = target_.faces[g];
+    return !triangles_intersect(a, b, c, target_.vertices[t[0]], target_.vertices[t[1]], target_.vertices[t[2]]);
+  });
+}
+
 bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
   for (const int* f = boundary_.umbrella_begin(v); f != boundary_.umbrella_end(v); ++f) {
     const Tri& tri = boundary_.face(*f);
     Vec3 q[3];
-    Box3 box;
-    for (int i = 0; i < 3; ++i) { q[i] = tri[i] == v ? p : mesh_.positions[tri[i]]; box.extend(q[i]); }
-    const bool clear = target_tree_.for_each_overlap(box, [&](int g) {
-      const Tri& t = target_.faces[g];
-      return !triangles_intersect(q[0], q[1], q[2], target_.vertices[t[0]], target_.vertices[t[1]],
-                                  target_.vertices[t[2]]);
-    });
-    if (!clear) return false;
+    for (int i = 0; i < 3; ++i) q[i] = tri[i] == v ? p : mesh_.positions[tri[i]];
+    if (!triangle_avoids_target(q[0], q[1], q[2])) return false;
   }
+  return true;
+}
+
+bool MoveGuard::triangles_avoid_target(const std::vector<Tri>& triangles) const {
+  const ScopedSeconds timer{check_seconds_};
+  for (const Tri& t : triangles)
+    if (!triangle_avoids_target(mesh_.positions[t[0]], mesh_.positions[t[1]], mesh_.positions[t[2]])) {
+      ++refusals_.target_crossing;
+      return false;
+    }
   return true;
 }
 

@@ -47,6 +47,9 @@ class MoveGuard {
   // free of self-intersections if its faces `removed` (ids in boundary()) were replaced by `added`
   // (vertex triples at the current positions)? Counts a refusal as a self-intersection.
   bool replacement_keeps_boundary_embedded(const std::vector<int>& removed, const std::vector<Tri>& added) const;
+  // Would these triangles (vertex triples at the current positions) stay clear of T? Counts a refusal
+  // as a target crossing. For faces a topological change adds (core/advance/ear_closing.h).
+  bool triangles_avoid_target(const std::vector<Tri>& triangles) const;
 
   const BoundaryIndex& boundary() const { return boundary_; }
   const TetMesh& mesh() const { return mesh_; }
@@ -66,6 +69,7 @@ class MoveGuard {
  private:
   MoveOutcome move_halving(int v, const Vec3& destination, TargetCheck check, int max_bisections);
   bool star_stays_positive(int v, const Vec3& p, const std::vector<int>& star) const;
+  bool triangle_avoids_target(const Vec3& a, const Vec3& b, const Vec3& c) const;
   bool umbrella_avoids_target(int v, const Vec3& p) const;
   bool umbrella_avoids_boundary(int v, const Vec3& p) const;
 

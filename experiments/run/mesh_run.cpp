@@ -136,6 +136,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.final_peel_below_sj = config.final_peel_below_sj;
   o.relax_worst_tets = config.relax_worst_tets;
   o.relax_stragglers = config.relax_stragglers;
+  o.ear_closing.max_angle_deg = config.ear_closing_angle;
+  o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
@@ -203,6 +205,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"final_peels", result.final_peels},
       {"relaxed_pulls", result.relaxed_pulls},
       {"relaxed_splits", result.relaxed_splits},
+      {"ears_closed", result.ears_closed},
       {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
                                 {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
                                 {"moves", result.worst_tet_relaxation.moves}}},

@@ -1,0 +1,99 @@
+// Ear closing (core/advance/ear_closing.h): a concave crease of M's boundary is zipped shut by tets
+// on its bottom edge, unless the new faces would cut T or another part of M.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/advance/ear_closing.h"
+#include "core/advance/move_guard.h"
+#include "core/geometry/aabb_tree.h"
+#include "mesh_builders.h"
+#include "mesh_checks.h"
+#include "strategies/start/icosphere_start.h"
+
+using namespace advol;
+
+namespace {
+
+// Three tets around the axis x = (0,0,-1), y = (0,0,1), their outer vertices at 0, 100, 200 and 300
+// degrees on the unit circle: a book whose boundary has the 60-degree crease (x, y, a300), (y, x, a0).
+TetMesh book_with_gap() {
+  TetMesh m;
+  m.add_vertex(Vec3(0, 0, -1));
+  m.add_vertex(Vec3(0, 0, 1));
+  for (int k = 0; k < 4; ++k) {
+    const double a = k * 100.0 * M_PI / 180.0;
+    m.add_vertex(Vec3(std::cos(a), std::sin(a), 0));
+  }
+  for (int k = 0; k < 3; ++k) test::add_positive_tet(m, {0, 1, 2 + k, 3 + k});
+  m.rebuild_adjacency();
+  return m;
+}
+
+Vec3 on_gap_bisector(double radius, double z) {
+  const double a = 330.0 * M_PI / 180.0;
+  return Vec3(radius * std::cos(a), radius * std::sin(a), z);
+}
+
+TriMesh far_sphere() {
+  TriMesh s = unit_icosphere(2);
+  for (auto& v : s.vertices) v *= 100;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("ear closing zips a crease of M's boundary under its angle and leaves wider ones", "[ear_closing]") {
+  const TriMesh target = far_sphere();
+  const AabbTree tree{face_boxes(target)};
+  TetMesh m = book_with_gap();
+  MoveGuard guard{m, target, tree, 0.5, GuardOptions{}};
+  REQUIRE(m.boundary_faces().size() == 8);  // 6 outer faces and the crease's two
+  EarClosing o;
+  o.max_angle_deg = 50;  // the crease is 60 degrees
+  CHECK(close_boundary_ears(m, guard, o).closed == 0);
+  CHECK(m.num_live_tets() == 3);
+
+  o.max_angle_deg = 90;
+  const EarClosingStats s = close_boundary_ears(m, guard, o);
+  CHECK(s.closed == 1);
+  CHECK(m.num_live_tets() == 4);
+  CHECK(m.edge_shell(0, 1).size() == 4);  // the crease's edge is now inside M
+  CHECK(m.boundary_faces().size() == 8);   // two pyramids over the four outer vertices
+  REQUIRE(m.check_invariants().ok);  // exact positive orientation, closed manifold boundary
+  CHECK(guard.boundary().num_faces() == 8);  // re-indexed
+}
+
+TEST_CASE("ear closing leaves a crease whose new faces would cut T or another part of M", "[ear_closing]") {
+  EarClosing o;
+  o.max_angle_deg = 90;
+  SECTION("T runs through the crease") {
+    TriMesh target = far_sphere();
+    const int base = static_cast<int>(target.vertices.size());
+    target.vertices.push_back(on_gap_bisector(0.2, -0.5));
+    target.vertices.push_back(on_gap_bisector(0.2, 0.5));
+    target.vertices.push_back(on_gap_bisector(2.0, 0.0));
+    target.faces.push_back({base, base + 1, base + 2});
+    const AabbTree tree{face_boxes(target)};
+    TetMesh m = book_with_gap();
+    MoveGuard guard{m, target, tree, 0.5, GuardOptions{}};
+    CHECK(close_boundary_ears(m, guard, o).closed == 0);
+    CHECK(guard.refusals().target_crossing > 0);
+    CHECK(m.num_live_tets() == 3);
+  }
+  SECTION("another part of M sits across the crease's mouth") {
+    const TriMesh target = far_sphere();
+    const AabbTree tree{face_boxes(target)};
+    TetMesh m = book_with_gap();
+    const Vec3 c = on_gap_bisector(0.87, 0.0);  // on the chord between the crease's outer vertices
+    const int first = m.num_vertices();
+    for (const Vec3& d : {Vec3(0.05, 0, 0), Vec3(-0.05, 0.05, 0), Vec3(-0.05, -0.05, 0), Vec3(0, 0, 0.05)})
+      m.add_vertex(c + d);
+    test::add_positive_tet(m, {first, first + 1, first + 2, first + 3});
+    m.rebuild_adjacency();
+    MoveGuard guard{m, target, tree, 0.5, GuardOptions{}};
+    CHECK(close_boundary_ears(m, guard, o).closed == 0);
+    CHECK(guard.refusals().self_intersection > 0);
+    CHECK(m.num_live_tets() == 4);
+  }
+}
