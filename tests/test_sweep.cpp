@@ -378,7 +378,7 @@ TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells,
   CHECK(slurp(dir.file("log.txt")).find("2 done, 0 to run") != std::string::npos);
 }
 
-TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoother on the 14 developer models, every sizing on the 35", "[sweep]") {
+TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoother on the 14 developer models, every sizing and four ear-closing angles on the 35", "[sweep]") {
   const std::string beside_repo = fs::weakly_canonical(test::source_path("../shared/data")).string();
   if (fs::weakly_canonical(test::shared_data()).string() != beside_repo) {
     WARN("shared data is not beside the repository: the sweeps' relative globs cannot be checked");
@@ -417,6 +417,12 @@ TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoo
   CHECK(sizings == known_sizings);  // every sizing strategy side by side
   // uniform, and thickness without and with its curvature term
   CHECK(sizing.cells.size() == 35 * 3);
+
+  const Sweep ears = load_sweep(test::source_path("configs/sweeps/ear_closing.json"));
+  std::set<double> angles;
+  for (const auto& c : ears.cells) angles.insert(c.config["advance"]["ear_closing_angle"].get<double>());
+  CHECK(angles == std::set<double>{0, 60, 90, 120});  // off, and default.json's 90 among the others
+  CHECK(ears.cells.size() == 35 * 4);
 }
 
 TEST_CASE("advol report draws curves, histograms and cut-aways from a finished sweep", "[report]") {
