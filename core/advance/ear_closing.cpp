@@ -88,12 +88,23 @@ EarClosingStats close_boundary_ears(TetMesh& mesh, MoveGuard& guard, const EarCl
       Box3 box;
       for (const Vec3* c : {&x, &y, &p, &q}) box.extend(*c);
       if (std::any_of(changed.begin(), changed.end(), [&](const Box3& c) { return c.overlaps(box); })) continue;
-      if (orient3d(x, y, p, q) <= 0) continue;
-      if (tet_scaled_jacobian(x, y, p, q) < o.min_scaled_jacobian) continue;
-      if (!mesh.edge_shell(e.p, e.q).empty()) continue;  // pq would carry four boundary faces
+      if (orient3d(x, y, p, q) <= 0 || tet_scaled_jacobian(x, y, p, q) < o.min_scaled_jacobian) {
+        ++stats.refused_shape;
+        continue;
+      }
+      if (!mesh.edge_shell(e.p, e.q).empty()) {  // pq would carry four boundary faces
+        ++stats.refused_topology;
+        continue;
+      }
       const std::vector<Tri> exposed = {{e.x, e.q, e.p}, {e.y, e.p, e.q}};
-      if (!guard.replacement_keeps_boundary_embedded({e.index1, e.index2}, exposed)) continue;
-      if (!guard.triangles_avoid_target(exposed)) continue;
+      if (!guard.replacement_keeps_boundary_embedded({e.index1, e.index2}, exposed)) {
+        ++stats.refused_boundary;
+        continue;
+      }
+      if (!guard.triangles_avoid_target(exposed)) {
+        ++stats.refused_target;
+        continue;
+      }
       add_ear_tet(mesh, e);
       changed.push_back(box);
       ++closed;

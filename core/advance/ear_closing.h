@@ -26,6 +26,12 @@ struct EarClosing {
 struct EarClosingStats {
   long long candidates = 0;  // concave boundary edges under the angle (summed over passes)
   long long closed = 0;
+  // Why the others were left (first failing test; ears skipped for touching an ear closed in the
+  // same pass are not counted: they are tried again in the next pass).
+  long long refused_shape = 0;     // not positive, or under min_scaled_jacobian
+  long long refused_topology = 0;  // pq is an edge of M already
+  long long refused_boundary = 0;  // a new face would cut M's boundary
+  long long refused_target = 0;    // a new face would cut T
 };
 
 // Rebuilds the guard's boundary index after each pass that closed an ear.
