@@ -95,3 +95,18 @@ TEST_CASE("check_invariants catches an inverted tet and a broken neighbour table
   n.neighbours[0] = {kNoTet, kNoTet, kNoTet, kNoTet};
   CHECK_FALSE(n.check_invariants().ok);
 }
+
+TEST_CASE("an attribute array keeps its place when its store is assigned from a snapshot", "[mesh]") {
+  AttributeStore store;
+  store.resize(3);
+  for (const char* name : {"active", "front", "size_scale"}) store.get_or_add(name, 0.5);
+  const AttributeStore snapshot = store;
+  const std::vector<double>* scale = store.find("size_scale");
+  store.get_or_add("size_scale")[1] = 0.25;
+  store.get_or_add("extra");
+  store = snapshot;
+  CHECK(store.find("size_scale") == scale);
+  CHECK(scale->at(1) == 0.5);
+  CHECK(store.find("extra") == nullptr);
+  CHECK(store.all().size() == 3);
+}

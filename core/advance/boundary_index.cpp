@@ -7,8 +7,9 @@ namespace advol {
 
 void BoundaryIndex::build(const TetMesh& mesh, double cell_size) {
   cell_size_ = cell_size > 0 ? cell_size : 1.0;
+  sources_ = mesh.boundary_faces();
   faces_.clear();
-  for (const auto& bf : mesh.boundary_faces()) faces_.push_back(mesh.face_vertices(bf.tet, bf.local));
+  for (const auto& bf : sources_) faces_.push_back(mesh.face_vertices(bf.tet, bf.local));
   const int nv = mesh.num_vertices();
   offsets_.assign(nv + 1, 0);
   for (const auto& f : faces_) for (int v : f) ++offsets_[v + 1];

@@ -17,6 +17,8 @@ class BoundaryIndex {
 
   int num_faces() const { return static_cast<int>(faces_.size()); }
   const Tri& face(int f) const { return faces_[f]; }
+  // The tet face it came from (valid until M's connectivity changes; then rebuild).
+  const BoundaryFace& source(int f) const { return sources_[f]; }
   // Boundary faces incident to vertex v (its umbrella); empty for interior vertices.
   const int* umbrella_begin(int v) const { return umbrella_.data() + offsets_[v]; }
   const int* umbrella_end(int v) const { return umbrella_.data() + offsets_[v + 1]; }
@@ -49,6 +51,7 @@ class BoundaryIndex {
 
   double cell_size_ = 1;
   std::vector<Tri> faces_;
+  std::vector<BoundaryFace> sources_;
   std::vector<CellRange> face_cells_;
   std::vector<int> offsets_, umbrella_;  // CSR vertex -> incident faces
   std::vector<int> boundary_vertices_;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -33,9 +32,6 @@ double exterior_angle_deg(const Vec3& x, const Vec3& y, const Vec3& p, const Vec
 }
 
 std::vector<Ear> find_ears(const TetMesh& mesh, const BoundaryIndex& boundary, const EarClosing& o) {
-  const std::vector<BoundaryFace> faces = mesh.boundary_faces();  // the order the index was built in
-  if (static_cast<int>(faces.size()) != boundary.num_faces())
-    throw std::logic_error("close_boundary_ears: the guard's boundary index is out of date");
   std::vector<Ear> ears;
   for (int f = 0; f < boundary.num_faces(); ++f) {
     const Tri& t = boundary.face(f);
@@ -49,9 +45,7 @@ std::vector<Ear> find_ears(const TetMesh& mesh, const BoundaryIndex& boundary, c
           const int q = s[(j + 2) % 3];
           const double angle = exterior_angle_deg(mesh.positions[x], mesh.positions[y], mesh.positions[p], mesh.positions[q]);
           if (q == p || angle < 0 || angle >= o.max_angle_deg) continue;
-          if (mesh.face_vertices(faces[f].tet, faces[f].local) != t)
-            throw std::logic_error("close_boundary_ears: the guard's boundary index is out of date");
-          ears.push_back({angle, x, y, p, q, faces[f], faces[*g], f, *g});
+          ears.push_back({angle, x, y, p, q, boundary.source(f), boundary.source(*g), f, *g});
         }
       }
     }

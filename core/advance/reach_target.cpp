@@ -160,16 +160,14 @@ WorstTetRelaxation relaxation_for(const ReachTargetOptions& o) {
 // tets' shapes before); otherwise the mesh is put back.
 long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                const ReachTargetOptions& o) {
+  const EdgeSizing local(1.0, mesh);  // still valid after a put-back (AttributeStore's assignment)
   const WorstTetRelaxation relaxation = relaxation_for(o);
   long long kept = 0;
   const std::vector<int> boundary_vertices = guard.boundary().boundary_vertices();  // a copy: rebuilds below
   for (int v : boundary_vertices) {
     const ClosestPoint c = closest.closest(mesh.positions[v]);
-    // Built here, not before the loop: putting the mesh back (below) reassigns its attribute arrays,
-    // and an EdgeSizing built before would read whichever array took the old one's place.
-    const double scale = EdgeSizing(1.0, mesh).at_vertex(v);
-    const double reach = o.pull.min_distance * scale;
-    if (c.distance <= reach || c.distance > o.pull.max_distance * scale) continue;
+    const double reach = o.pull.min_distance * local.at_vertex(v);
+    if (c.distance <= reach || c.distance > o.pull.max_distance * local.at_vertex(v)) continue;
     const TetMesh snapshot = mesh;
     if (pull_and_relax(mesh, guard, closest, v, c.point, reach, relaxation, false)) { ++kept; continue; }
     mesh = snapshot;
