@@ -7,6 +7,7 @@
 #include "core/advance/ear_closing.h"
 #include "core/advance/move_guard.h"
 #include "core/geometry/aabb_tree.h"
+#include "core/quality/tet_quality.h"
 #include "mesh_builders.h"
 #include "mesh_checks.h"
 #include "strategies/start/icosphere_start.h"
@@ -16,13 +17,14 @@ using namespace advol;
 namespace {
 
 // Three tets around the axis x = (0,0,-1), y = (0,0,1), their outer vertices at 0, 100, 200 and 300
-// degrees on the unit circle: a book whose boundary has the 60-degree crease (x, y, a300), (y, x, a0).
-TetMesh book_with_gap() {
+// degrees on the unit circle (step 100): a book whose boundary has the 60-degree crease
+// (x, y, a300), (y, x, a0). With a step of 119 degrees the crease is folded to 3 degrees.
+TetMesh book_with_gap(double step_deg = 100) {
   TetMesh m;
   m.add_vertex(Vec3(0, 0, -1));
   m.add_vertex(Vec3(0, 0, 1));
   for (int k = 0; k < 4; ++k) {
-    const double a = k * 100.0 * M_PI / 180.0;
+    const double a = k * step_deg * M_PI / 180.0;
     m.add_vertex(Vec3(std::cos(a), std::sin(a), 0));
   }
   for (int k = 0; k < 3; ++k) test::add_positive_tet(m, {0, 1, 2 + k, 3 + k});
@@ -95,5 +97,45 @@ TEST_CASE("ear closing leaves a crease whose new faces would cut T or another pa
     CHECK(close_boundary_ears(m, guard, o).closed == 0);
     CHECK(guard.refusals().self_intersection > 0);
     CHECK(m.num_live_tets() == 4);
+  }
+}
+
+TEST_CASE("a crease folded nearly shut is merged instead of getting a flat ear tet", "[ear_closing]") {
+  const TriMesh target = far_sphere();
+  const AabbTree tree{face_boxes(target)};
+  TetMesh m = book_with_gap(119);  // the ear tet over the 3-degree crease would be a sliver
+  MoveGuard guard{m, target, tree, 0.5, GuardOptions{}};
+  EarClosing o;
+  o.max_angle_deg = 90;
+  SECTION("merges off: the ear is refused for its shape") {
+    const EarClosingStats s = close_boundary_ears(m, guard, o);
+    CHECK(s.closed + s.merged == 0);
+    CHECK(s.refused_shape == 1);
+    CHECK(m.num_live_tets() == 3);
+  }
+  SECTION("new tets under the merge's bound: refused, and the trial ear tet is gone again") {
+    o.merge_min_scaled_jacobian = 0.99;
+    const EarClosingStats s = close_boundary_ears(m, guard, o);
+    CHECK(s.merged == 0);
+    CHECK(s.refused_shape == 1);
+    CHECK(m.num_live_tets() == 3);
+    CHECK(m.boundary_faces().size() == 8);
+    CHECK(m.check_invariants().ok);
+  }
+  SECTION("merged: the crease's two outer vertices become one, a closed wheel of three tets") {
+    o.merge_min_scaled_jacobian = 0.2;
+    const EarClosingStats s = close_boundary_ears(m, guard, o);
+    CHECK(s.merged == 1);
+    CHECK(s.closed == 0);
+    m.compact();
+    CHECK(m.num_live_tets() == 3);
+    CHECK(m.num_vertices() == 5);
+    CHECK(m.edge_shell(0, 1).size() == 3);  // the crease's edge is now inside M
+    CHECK(m.boundary_faces().size() == 6);
+    REQUIRE(m.check_invariants().ok);  // exact positive orientation, closed manifold boundary
+    for (int t = 0; t < m.tet_slots(); ++t) {
+      const Tet& q = m.tets[t];
+      CHECK(tet_scaled_jacobian(m.positions[q[0]], m.positions[q[1]], m.positions[q[2]], m.positions[q[3]]) >= 0.2);
+    }
   }
 }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/quality/mesh_quality.h"
+
 namespace advol {
 namespace {
 
@@ -60,6 +62,11 @@ void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
   std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
   for (int v = 0; v < mesh.num_vertices(); ++v)
     if (mesh.vertex_tet[v] != kNoTet) scale[v] = std::min(scale[v], sizing.scale_at(mesh.positions[v]));
+}
+
+void record_stage(AdvanceResult& result, const char* stage) {
+  const MeshQuality q = mesh_quality(result.mesh);
+  result.end_stages.push_back({stage, q.scaled_jacobian.min, q.min_dihedral_deg.min});
 }
 
 }  // namespace
@@ -153,6 +160,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     t = Clock::now();
     rep.ears = close_boundary_ears(mesh, guard, o.ear_closing);
     result.ears_closed += rep.ears.closed;
+    result.ears_merged += rep.ears.merged;
     rep.seconds.advance += since(t);
 
     t = Clock::now();
@@ -184,13 +192,17 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   const double projection_reach = std::max(1.0, o.reactivation_factor) * o.inactive_threshold;
   BoundaryProjection near_target, frozen;
   near_target.max_distance = frozen.min_distance = projection_reach;
+  near_target.min_scaled_jacobian = o.projection_min_scaled_jacobian;
+  near_target.max_halvings = o.guard.max_bisections;
   frozen.min_scaled_jacobian = o.frozen_pull_min_scaled_jacobian;
   frozen.min_dihedral_deg = o.frozen_pull_min_dihedral_deg;
   frozen.max_halvings = o.guard.max_bisections;
   auto project = [&] {
     if (o.project_at_end) result.projection_moves += project_boundary_onto_target(mesh, guard, in.queries.closest, near_target);
   };
+  record_stage(result, "loop");
   project();
+  record_stage(result, "projection");
   // Final quality pass: no vertex is active any more, so the smoother keeps the boundary on the
   // projected surface and refinement only splits and flips.
   std::vector<double>& active = mesh.vertex_attributes.get_or_add("active");
@@ -220,6 +232,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   }
   if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();
+  if (o.final_quality_passes > 0) record_stage(result, "final rounds");
   // What the advance left short of T is pulled onto it, after the last refinement (reach_target.h).
   if (o.frozen_pull_min_scaled_jacobian > 0 && o.project_at_end) {
     guard.rebuild();
@@ -233,10 +246,12 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.far_face_splits += s.face_splits;
     result.relaxed_pulls += s.relaxed_pulls;
     result.relaxed_splits += s.relaxed_splits;
+    record_stage(result, "reach");
   }
   if (o.final_peel_below_sj > 0) {
     result.final_peels = peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
     mesh.compact();
+    record_stage(result, "peel");
   }
   if (o.relax_worst_tets) {
     guard.rebuild();
@@ -244,6 +259,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     relax.floors = frozen;
     relax.max_face_distance = chord_distance;
     result.worst_tet_relaxation = relax_worst_tets(mesh, guard, in.queries.closest, relax);
+    record_stage(result, "relaxation");
   }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex

@@ -57,6 +57,12 @@ struct AdvanceOptions {
   // dihedral angle, or no worse than it was (core/advance/boundary_projection.h). 0 = off (thesis).
   double frozen_pull_min_scaled_jacobian = 0;
   double frozen_pull_min_dihedral_deg = 0;
+  // The projection of the vertices near T (at the loop's end and after every final round) keeps every
+  // tet of the star at this scaled Jacobian, or no worse than it was: without a floor a tet whose four
+  // vertices all go onto a flat part of T is flattened a little more in every round (table8, l = 2%:
+  // scaled Jacobian 0.143 at the loop's end, then 0.026, 0.081, 0.033, ... halving to 0.0002 over
+  // the ten rounds). 0 = off (thesis).
+  double projection_min_scaled_jacobian = 0;
   // With the pull: boundary faces whose centroid stays farther than the chord distance from T get
   // their longest edge split at T, under the same floors (core/advance/reach_target.h).
   bool split_far_faces = false;
@@ -102,6 +108,13 @@ class IterationObserver {
   virtual bool on_iteration(const IterationReport& report, const TetMesh& mesh) = 0;
 };
 
+// The worst tet after one step of the run's end, so that a loss of quality can be traced to the step
+// that made it (each is one parallel pass over the tets).
+struct StageQuality {
+  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation"
+  double min_scaled_jacobian = 0, min_dihedral_deg = 0;
+};
+
 struct AdvanceResult {
   TetMesh mesh;
   bool converged = false;
@@ -119,6 +132,8 @@ struct AdvanceResult {
   long long relaxed_pulls = 0;
   long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
   long long ears_closed = 0;             // summed over the iterations
+  long long ears_merged = 0;             // flat ears whose fold was merged, summed over the iterations
+  std::vector<StageQuality> end_stages;  // in the order they ran
   double seconds = 0;
 };
 

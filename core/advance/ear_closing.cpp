@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/geometry/predicates.h"
+#include "core/ops/boundary_peel.h"
+#include "core/ops/edge_collapse.h"
 #include "core/quality/tet_quality.h"
 
 namespace advol {
@@ -56,15 +58,79 @@ std::vector<Ear> find_ears(const TetMesh& mesh, const BoundaryIndex& boundary, c
   return ears;
 }
 
-// Adds tet xypq behind the ear's two faces and glues it to the tets there.
-void add_ear_tet(TetMesh& mesh, const Ear& e) {
-  const int t = mesh.add_tet({e.x, e.y, e.p, e.q});  // q above xyp: positive (checked by the caller)
+// Adds tet xypq behind the ear's two faces and glues it to the tets there; returns its slot.
+int add_ear_tet(TetMesh& mesh, const Ear& e) {
+  const int t = mesh.add_tet({e.x, e.y, e.p, e.q});  // q above xyp: positive if the caller checked
   // Local face 3 (opposite q) is (x, p, y): face f1 seen from the new tet; local face 2 (opposite p)
   // is (x, y, q): face f2 seen from it.
   mesh.neighbours[t][3] = e.f1.tet;
   mesh.neighbours[e.f1.tet][e.f1.local] = t;
   mesh.neighbours[t][2] = e.f2.tet;
   mesh.neighbours[e.f2.tet][e.f2.local] = t;
+  return t;
+}
+
+Box3 box_of(const TetMesh& mesh, const std::vector<int>& tets) {
+  Box3 box;
+  for (int t : tets)
+    for (int v : mesh.tets[t]) box.extend(mesh.positions[v]);
+  return box;
+}
+
+bool overlaps_any(const std::vector<Box3>& boxes, const Box3& box) {
+  return std::any_of(boxes.begin(), boxes.end(), [&](const Box3& c) { return c.overlaps(box); });
+}
+
+enum class Merge { kMerged, kRefused, kDeferred };
+
+// Merges the fold of a flat ear (see the header): the ear tet goes in, its edge pq is collapsed, and
+// the ear tet goes with it. `changed` holds the boxes of what this pass changed already (the guard's
+// boundary index is not updated within a pass); the merge's own box is added to it.
+Merge merge_fold(TetMesh& mesh, MoveGuard& guard, const Ear& e, const EarClosing& o, std::vector<Box3>& changed) {
+  if ((mesh.positions[e.p] - mesh.positions[e.q]).norm() > (mesh.positions[e.x] - mesh.positions[e.y]).norm())
+    return Merge::kRefused;
+  const int ear = add_ear_tet(mesh, e);  // topology only: it may be flat or inverted, and never stays
+  auto refuse = [&](Merge m) {
+    peel_boundary_tet(mesh, ear);  // two boundary faces whose opposite edge xy is interior now: always allowed
+    return m;
+  };
+  CollapsePlan best;
+  int keep = -1, remove = -1;
+  double best_quality = o.merge_min_scaled_jacobian;
+  for (const auto& [k, r] : {std::pair{e.p, e.q}, std::pair{e.q, e.p}}) {
+    CollapsePlan plan = plan_edge_collapse(mesh, k, r);
+    if (!plan.feasible()) continue;
+    double worst = 1;
+    for (const Tet& t : plan.new_tets)
+      worst = std::min(worst, tet_scaled_jacobian(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], mesh.positions[t[3]]));
+    if (worst >= best_quality) {
+      best = std::move(plan);
+      best_quality = worst;
+      keep = k;
+      remove = r;
+    }
+  }
+  if (keep < 0) return refuse(Merge::kRefused);
+  const Box3 box = box_of(mesh, best.old_tets);  // the star of `remove`: every face that changes
+  if (overlaps_any(changed, box)) return refuse(Merge::kDeferred);
+  // In the guard's index (as before the ear tet): the faces around `remove` go, and so does the ear
+  // face of `keep`, glued to the one of `remove`; the others come back with `keep` in its place.
+  const BoundaryIndex& boundary = guard.boundary();
+  const int keep_face = keep == e.p ? e.index1 : e.index2, remove_face = keep == e.p ? e.index2 : e.index1;
+  std::vector<int> removed(boundary.umbrella_begin(remove), boundary.umbrella_end(remove));
+  removed.push_back(keep_face);
+  std::vector<Tri> added;
+  for (const int* f = boundary.umbrella_begin(remove); f != boundary.umbrella_end(remove); ++f) {
+    if (*f == remove_face) continue;
+    Tri t = boundary.face(*f);
+    std::replace(t.begin(), t.end(), remove, keep);
+    added.push_back(t);
+  }
+  if (!guard.replacement_keeps_boundary_embedded(removed, added) || !guard.triangles_avoid_target(added))
+    return refuse(Merge::kRefused);
+  apply_edge_collapse(mesh, best);
+  changed.push_back(box);
+  return Merge::kMerged;
 }
 
 }  // namespace
@@ -76,17 +142,20 @@ EarClosingStats close_boundary_ears(TetMesh& mesh, MoveGuard& guard, const EarCl
     const std::vector<Ear> ears = find_ears(mesh, guard.boundary(), o);
     stats.candidates += static_cast<long long>(ears.size());
     std::vector<Box3> changed;  // the index is not updated within a pass: later ears keep clear
-    long long closed = 0;
+    long long closed = 0, merged = 0;
     for (const Ear& e : ears) {
       const Vec3 &x = mesh.positions[e.x], &y = mesh.positions[e.y], &p = mesh.positions[e.p], &q = mesh.positions[e.q];
       Box3 box;
       for (const Vec3* c : {&x, &y, &p, &q}) box.extend(*c);
-      if (std::any_of(changed.begin(), changed.end(), [&](const Box3& c) { return c.overlaps(box); })) continue;
+      if (overlaps_any(changed, box)) continue;
+      const bool pq_is_edge = !mesh.edge_shell(e.p, e.q).empty();  // pq would carry four boundary faces
       if (orient3d(x, y, p, q) <= 0 || tet_scaled_jacobian(x, y, p, q) < o.min_scaled_jacobian) {
-        ++stats.refused_shape;
+        const Merge m = o.merge_min_scaled_jacobian > 0 && !pq_is_edge ? merge_fold(mesh, guard, e, o, changed) : Merge::kRefused;
+        if (m == Merge::kMerged) ++merged;
+        else if (m == Merge::kRefused) ++stats.refused_shape;
         continue;
       }
-      if (!mesh.edge_shell(e.p, e.q).empty()) {  // pq would carry four boundary faces
+      if (pq_is_edge) {
         ++stats.refused_topology;
         continue;
       }
@@ -104,7 +173,8 @@ EarClosingStats close_boundary_ears(TetMesh& mesh, MoveGuard& guard, const EarCl
       ++closed;
     }
     stats.closed += closed;
-    if (closed == 0) break;
+    stats.merged += merged;
+    if (closed + merged == 0) break;
     guard.rebuild();
   }
   return stats;

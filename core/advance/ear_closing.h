@@ -12,6 +12,17 @@
 // min_scaled_jacobian, pq is not an edge of M yet (the boundary stays a manifold), and its two new
 // faces intersect neither the rest of M's boundary nor T (exact, through the move guard). Positive
 // tets plus an embedded boundary keep M a valid embedding, as every guarded move does.
+//
+// Where the crease is folded nearly shut the ear tet is too flat to keep: measured on table4's
+// output (l = 2%), 34 of the 57 ears left open had a scaled Jacobian under 0.1, at a median exterior
+// angle of 1.6 degrees (the two faces lie almost on top of each other). There the fold is merged
+// instead (if merge_min_scaled_jacobian > 0): p and q become one vertex, which glues the two faces
+// into one interior face, as if the ear tet were added and its edge pq collapsed, which is how it is
+// done (core/ops/edge_collapse.h: link condition on the closed complex, exact orientation of every
+// new tet). The vertex kept is the one whose new tets are better; they must all reach
+// merge_min_scaled_jacobian, the merged vertex's new boundary faces must cut neither the rest of M's
+// boundary nor T, and p and q may be at most |xy| apart (a merge moves the faces of the vertex removed
+// by that much).
 #include "core/advance/move_guard.h"
 #include "core/mesh/tet_mesh.h"
 
@@ -20,15 +31,17 @@ namespace advol {
 struct EarClosing {
   double max_angle_deg = 0;  // exterior angle at the edge; 0: off
   double min_scaled_jacobian = 0.1;
+  double merge_min_scaled_jacobian = 0;  // flat ears: merge p and q if the new tets reach this; 0: off
   int max_passes = 8;  // each pass closes ears that do not touch each other, then re-indexes the boundary
 };
 
 struct EarClosingStats {
   long long candidates = 0;  // concave boundary edges under the angle (summed over passes)
   long long closed = 0;
+  long long merged = 0;  // flat ears whose fold was merged instead (not counted as refused_shape)
   // Why the others were left (first failing test; ears skipped for touching an ear closed in the
   // same pass are not counted: they are tried again in the next pass).
-  long long refused_shape = 0;     // not positive, or under min_scaled_jacobian
+  long long refused_shape = 0;     // not positive, or under min_scaled_jacobian, and not merged
   long long refused_topology = 0;  // pq is an edge of M already
   long long refused_boundary = 0;  // a new face would cut M's boundary
   long long refused_target = 0;    // a new face would cut T

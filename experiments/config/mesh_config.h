@@ -33,11 +33,13 @@ struct MeshConfig {
   double frozen_pull_min_sj = 0;        // pull vertices frozen short of T onto it, stars kept at this SJ; 0: off (thesis)
   double frozen_pull_min_dihedral = 0;  // ... and at this dihedral angle, degrees
   bool split_far_faces = false;         // with the pull: split faces whose middle stays away from T
+  double projection_min_sj = 0;         // the projection of vertices near T keeps stars at this SJ; 0: off (thesis)
   double final_peel_below_sj = 0;       // last: peel flat two- and three-face boundary tets near T; 0: off (thesis)
   bool relax_worst_tets = false;        // very last: max-min moves for the vertices of tets under the pull's floors
   bool relax_stragglers = false;        // with the frozen pull: a second try with the tets around relaxed (vertices and far faces)
   double ear_closing_angle = 0;         // after each advance: close concave boundary edges under this exterior angle, degrees; 0: off (thesis)
   double ear_closing_min_sj = 0.1;      // ... with tets of at least this scaled Jacobian
+  double ear_merge_min_sj = 0;          // ... and ears flatter than that merged where the new tets reach this; 0: off
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

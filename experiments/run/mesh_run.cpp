@@ -68,6 +68,13 @@ class RunObserver : public IterationObserver {
   nlohmann::json last_;
 };
 
+nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const StageQuality& s : stages)
+    out.push_back({{"stage", s.stage}, {"min_sj", s.min_scaled_jacobian}, {"min_dihedral_deg", s.min_dihedral_deg}});
+  return out;
+}
+
 }  // namespace
 
 void install_interrupt_handler() { std::signal(SIGINT, on_sigint); }
@@ -133,11 +140,13 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
   o.split_far_faces = config.split_far_faces;
+  o.projection_min_scaled_jacobian = config.projection_min_sj;
   o.final_peel_below_sj = config.final_peel_below_sj;
   o.relax_worst_tets = config.relax_worst_tets;
   o.relax_stragglers = config.relax_stragglers;
   o.ear_closing.max_angle_deg = config.ear_closing_angle;
   o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
+  o.ear_closing.merge_min_scaled_jacobian = config.ear_merge_min_sj;
   o.guard.max_bisections = config.max_bisections;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
@@ -206,6 +215,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"relaxed_pulls", result.relaxed_pulls},
       {"relaxed_splits", result.relaxed_splits},
       {"ears_closed", result.ears_closed},
+      {"ears_merged", result.ears_merged},
+      {"end_stages", end_stages_json(result.end_stages)},
       {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
                                 {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
                                 {"moves", result.worst_tet_relaxation.moves}}},
