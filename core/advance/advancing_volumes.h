@@ -61,7 +61,9 @@ struct AdvanceOptions {
   // tet of the star at this scaled Jacobian, or no worse than it was: without a floor a tet whose four
   // vertices all go onto a flat part of T is flattened a little more in every round (table8, l = 2%:
   // scaled Jacobian 0.143 at the loop's end, then 0.026, 0.081, 0.033, ... halving to 0.0002 over
-  // the ten rounds). 0 = off (thesis).
+  // the ten rounds). A floor that binds leaves the vertex a little short of T, and later rounds
+  // keep it there: at 0.1, airplane, armadillo, fandisk and octa_flower lost quality (fandisk 0.200 ->
+  // 0.184); 0.05 keeps them and still stops table8's collapse (0.085). 0 = off (thesis).
   double projection_min_scaled_jacobian = 0;
   // With the pull: boundary faces whose centroid stays farther than the chord distance from T get
   // their longest edge split at T, under the same floors (core/advance/reach_target.h).
