@@ -8,7 +8,7 @@
 
 #include "core/ops/edge_collapse.h"
 #include "core/ops/local_topology.h"
-#include "core/quality/tet_quality.h"
+#include "core/quality/mesh_quality.h"
 
 namespace advol {
 namespace {
@@ -43,23 +43,6 @@ std::vector<Needle> find_needles(const TetMesh& mesh, const BoundaryIndex& bound
   return needles;
 }
 
-double scaled_jacobian(const TetMesh& mesh, const Tet& t) {
-  return tet_scaled_jacobian(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], mesh.positions[t[3]]);
-}
-
-// Of the tets a plan would create.
-double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<Tet>& tets) {
-  double worst = 1;
-  for (const Tet& t : tets) worst = std::min(worst, scaled_jacobian(mesh, t));
-  return worst;
-}
-
-// Of live tets by id (the ones a plan would replace).
-double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<int>& tets) {
-  double worst = 1;
-  for (int t : tets) worst = std::min(worst, scaled_jacobian(mesh, mesh.tets[t]));
-  return worst;
-}
 
 }  // namespace
 

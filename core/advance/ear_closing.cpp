@@ -8,7 +8,7 @@
 #include "core/geometry/predicates.h"
 #include "core/ops/boundary_peel.h"
 #include "core/ops/edge_collapse.h"
-#include "core/quality/tet_quality.h"
+#include "core/quality/mesh_quality.h"
 
 namespace advol {
 namespace {
@@ -100,9 +100,7 @@ Merge merge_fold(TetMesh& mesh, MoveGuard& guard, const Ear& e, const EarClosing
   for (const auto& [k, r] : {std::pair{e.p, e.q}, std::pair{e.q, e.p}}) {
     CollapsePlan plan = plan_edge_collapse(mesh, k, r);
     if (!plan.feasible()) continue;
-    double worst = 1;
-    for (const Tet& t : plan.new_tets)
-      worst = std::min(worst, tet_scaled_jacobian(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], mesh.positions[t[3]]));
+    const double worst = worst_scaled_jacobian(mesh, plan.new_tets);
     if (worst >= best_quality) {
       best = std::move(plan);
       best_quality = worst;

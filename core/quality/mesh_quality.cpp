@@ -1,5 +1,7 @@
 #include "core/quality/mesh_quality.h"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -67,6 +69,22 @@ VolumeComparison compare_volume(const MeshQuality& quality, const TriMesh& surfa
   c.surface_volume = surface.signed_volume();
   c.ratio = c.surface_volume != 0 ? c.mesh_volume / c.surface_volume : 0.0;
   return c;
+}
+
+double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<Tet>& tets) {
+  double worst = 1;
+  for (const Tet& t : tets)
+    worst = std::min(worst, tet_scaled_jacobian(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], mesh.positions[t[3]]));
+  return worst;
+}
+
+double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<int>& tets) {
+  double worst = 1;
+  for (int t : tets) {
+    const Tet& q = mesh.tets[t];
+    worst = std::min(worst, tet_scaled_jacobian(mesh.positions[q[0]], mesh.positions[q[1]], mesh.positions[q[2]], mesh.positions[q[3]]));
+  }
+  return worst;
 }
 
 }  // namespace advol

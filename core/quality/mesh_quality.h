@@ -34,6 +34,11 @@ std::vector<TetQuality> per_tet_quality(const TetMesh& mesh);
 
 MeshQuality mesh_quality(const TetMesh& mesh);
 
+// The smallest scaled Jacobian of a few tets (1 if there are none), for local operators weighing a
+// plan: of tets a plan would create, or of live tets by slot (the ones it would replace).
+double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<Tet>& tets);
+double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<int>& tets);
+
 struct VolumeComparison {
   double mesh_volume = 0;
   double surface_volume = 0;  // TriMesh::signed_volume()
