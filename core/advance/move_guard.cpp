@@ -8,13 +8,11 @@
 namespace advol {
 namespace {
 
-// Adds the time from its construction to its destruction to `total` (the guard's check time).
+// Adds the seconds from its construction to its destruction to `total` (the guard's check time).
 struct ScopedSeconds {
-  std::atomic<long long>& total_nanoseconds;
+  double& total;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
-  ~ScopedSeconds() {
-    total_nanoseconds += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-  }
+  ~ScopedSeconds() { total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
 };
 
 }  // namespace
@@ -53,7 +51,7 @@ bool MoveGuard::place(int v, const Vec3& p, TargetCheck check) {
 MoveOutcome MoveGuard::move_halving(int v, const Vec3& destination, TargetCheck check, int max_bisections) {
   const Vec3 start = mesh_.positions[v];
   if (!destination.allFinite()) return MoveOutcome::kUndone;
-  const ScopedSeconds timer{check_nanoseconds_};
+  const ScopedSeconds timer{check_seconds_};
   const std::vector<int> star = mesh_.vertex_star(v);
   Vec3 step = destination - start;
   for (int attempt = 0; attempt <= max_bisections; ++attempt, step *= 0.5) {
@@ -109,7 +107,7 @@ bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
 }
 
 bool MoveGuard::triangles_avoid_target(const std::vector<Tri>& triangles) const {
-  const ScopedSeconds timer{check_nanoseconds_};
+  const ScopedSeconds timer{check_seconds_};
   for (const Tri& t : triangles)
     if (!triangle_avoids_target(mesh_.positions[t[0]], mesh_.positions[t[1]], mesh_.positions[t[2]])) {
       ++refusals_.target_crossing;
@@ -159,7 +157,7 @@ bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
 
 bool MoveGuard::replacement_keeps_boundary_embedded(const std::vector<int>& removed,
                                                     const std::vector<Tri>& added) const {
-  const ScopedSeconds timer{check_nanoseconds_};
+  const ScopedSeconds timer{check_seconds_};
   auto pos = [&](int u) -> const Vec3& { return mesh_.positions[u]; };
   bool clear = true;
   for (size_t i = 0; i < added.size() && clear; ++i) {

@@ -4,11 +4,6 @@
 // intersect other boundary faces of M (exact), and, when asked, they do not cross the target T (exact).
 // Positive tets plus an embedded boundary mean M stays a valid embedding. A refused move is halved up to
 // max_bisections times, then undone.
-//
-// Concurrency: moves of interior vertices read only their star and write only their own position, so
-// they may run at the same time for vertices that share no tet (the refusal and time counters are
-// atomic). A boundary vertex's move reads and updates the boundary index: it must run alone.
-#include <atomic>
 #include <vector>
 
 #include "core/advance/boundary_index.h"
@@ -67,11 +62,9 @@ class MoveGuard {
       return {inverted - o.inverted, self_intersection - o.self_intersection, target_crossing - o.target_crossing};
     }
   };
-  Refusals refusals() const {
-    return {refusals_.inverted.load(), refusals_.self_intersection.load(), refusals_.target_crossing.load()};
-  }
-  // Time spent inside the validity checks so far, summed over the threads that made them.
-  double check_seconds() const { return 1e-9 * static_cast<double>(check_nanoseconds_.load()); }
+  const Refusals& refusals() const { return refusals_; }
+  // Wall time spent inside the validity checks so far.
+  double check_seconds() const { return check_seconds_; }
 
  private:
   MoveOutcome move_halving(int v, const Vec3& destination, TargetCheck check, int max_bisections);
@@ -86,11 +79,8 @@ class MoveGuard {
   double cell_size_;
   GuardOptions options_;
   BoundaryIndex boundary_;
-  struct AtomicRefusals {
-    std::atomic<long long> inverted{0}, self_intersection{0}, target_crossing{0};
-  };
-  mutable AtomicRefusals refusals_;
-  mutable std::atomic<long long> check_nanoseconds_{0};
+  mutable Refusals refusals_;
+  mutable double check_seconds_ = 0;
 };
 
 // Boxes of a triangle mesh's faces, for an AabbTree over them.

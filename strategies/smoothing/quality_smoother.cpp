@@ -7,7 +7,6 @@
 #include <unordered_set>
 
 #include "core/advance/fronts.h"
-#include "core/ops/index_order_visits.h"
 #include "core/ops/local_signature.h"
 #include "core/ops/local_topology.h"
 #include "core/advance/move_guard.h"
@@ -27,7 +26,6 @@ QualitySmootherOptions QualitySmootherOptions::read(JsonOptions& in) {
   o.front_fairing = in.number("front_fairing", o.front_fairing, 0.0, 1.0);
   o.fairing_fade_distance = in.number("fairing_fade_distance", o.fairing_fade_distance, 0.0, 100.0);
   o.skip_above = in.number("skip_above", o.skip_above, 0.0, 1.0);
-  o.parallel = in.boolean("parallel", o.parallel);
   return o;
 }
 
@@ -91,6 +89,7 @@ bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double thre
 }  // namespace
 
 MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
+  MoveStats stats;
   const BoundaryIndex& boundary = guard.boundary();
   // Boundary vertices go back onto the pre-pass boundary only when there is no T to keep them at
   // their distance from (below): build that snapshot only then.
@@ -103,39 +102,22 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   const double p_exp = options_.exponent;
   const std::vector<double>* active = mesh.vertex_attributes.find("active");
   const std::vector<double>* distance = mesh.vertex_attributes.find("distance_to_target");
-  // Each visit reads its star and moves only its vertex; boundary vertices also read and update the
-  // guard's boundary index, so they keep their order among themselves (index_order_visits.h). The
-  // outcome of every visit goes to its own slot and is gathered afterwards in index order.
-  struct Visit {
-    MoveStats stats;
-    std::uint64_t settled_signature = 0;
-    bool settled = false, skipped = false;
-  };
-  std::vector<Visit> visits(mesh.num_vertices());
-  std::vector<int> order;
-  std::vector<char> on_boundary_index(mesh.num_vertices(), 0);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (mesh.vertex_tet[v] == kNoTet) continue;
-    on_boundary_index[v] = boundary.is_boundary_vertex(v);
-    if (on_boundary_index[v] && !options_.smooth_boundary) continue;
-    order.push_back(v);
-  }
-  auto visit = [&](int v) {
-    Visit& out = visits[v];
-    MoveStats& stats = out.stats;
-    const bool on_boundary = on_boundary_index[v] != 0;
+    const bool on_boundary = boundary.is_boundary_vertex(v);
+    if (on_boundary && !options_.smooth_boundary) continue;
     const std::vector<int> star = mesh.vertex_star(v);
     const double h_edge = mean_star_edge_length(mesh, star, v);
-    if (!(h_edge > 0)) return;
+    if (!(h_edge > 0)) continue;
     const bool on_front = on_boundary && active && (*active)[v] > 0;
-    if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) return;
+    if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
     // Off the front, a vertex whose line search found no lower energy last time, in a star that has
     // not changed by a bit since, would find none again: skip it (the same outcome, without the work).
     const std::uint64_t signature = on_front ? 0 : star_signature(mesh, v, star, on_boundary ? 1 : 0);
     if (!on_front && settled_last_pass.count(signature)) {
-      out.settled_signature = signature;
-      out.settled = out.skipped = true;
-      return;
+      settled_.insert(signature);
+      ++skipped_settled_;
+      continue;
     }
     // Set once a trial step lowers the energy: from then on the guard decides, and its verdict
     // depends on the rest of the mesh, which the signature does not cover.
@@ -198,18 +180,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       }
       if (!moved) break;
     }
-    if (!on_front && !lowered_energy) {
-      out.settled_signature = signature;
-      out.settled = true;
-    }
-  };
-  if (options_.parallel) visit_in_index_order(mesh, order, on_boundary_index, visit);
-  else for (int v : order) visit(v);
-  MoveStats stats;
-  for (int v : order) {
-    stats += visits[v].stats;
-    if (visits[v].settled) settled_.insert(visits[v].settled_signature);
-    skipped_settled_ += visits[v].skipped;
+    if (!on_front && !lowered_energy) settled_.insert(signature);
   }
   return stats;
 }

@@ -32,15 +32,12 @@ struct QualitySmootherOptions {
   // Vertices off the front whose every tet already has mean ratio >= skip_above are left alone (a
   // descent step there buys little and costs most of a pass); 1 smooths every vertex.
   double skip_above = 1.0;
-  // Visits on several threads in an order with the sequential pass's result, bit for bit
-  // (core/ops/index_order_visits.h); false visits in index order on the calling thread.
-  bool parallel = true;
   static QualitySmootherOptions read(JsonOptions& in);
   nlohmann::json to_json() const {
     return {{"exponent", exponent}, {"steps_per_vertex", steps_per_vertex}, {"initial_step", initial_step},
             {"line_search_halvings", line_search_halvings}, {"smooth_boundary", smooth_boundary},
             {"front_fairing", front_fairing}, {"fairing_fade_distance", fairing_fade_distance},
-            {"skip_above", skip_above}, {"parallel", parallel}};
+            {"skip_above", skip_above}};
   }
 };
 
