@@ -43,7 +43,6 @@ std::vector<Needle> find_needles(const TetMesh& mesh, const BoundaryIndex& bound
   return needles;
 }
 
-
 }  // namespace
 
 NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& target,

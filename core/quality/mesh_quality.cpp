@@ -71,19 +71,23 @@ VolumeComparison compare_volume(const MeshQuality& quality, const TriMesh& surfa
   return c;
 }
 
+namespace {
+
+double scaled_jacobian(const TetMesh& mesh, const Tet& t) {
+  return tet_scaled_jacobian(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], mesh.positions[t[3]]);
+}
+
+}  // namespace
+
 double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<Tet>& tets) {
   double worst = 1;
-  for (const Tet& t : tets)
-    worst = std::min(worst, tet_scaled_jacobian(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], mesh.positions[t[3]]));
+  for (const Tet& t : tets) worst = std::min(worst, scaled_jacobian(mesh, t));
   return worst;
 }
 
 double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<int>& tets) {
   double worst = 1;
-  for (int t : tets) {
-    const Tet& q = mesh.tets[t];
-    worst = std::min(worst, tet_scaled_jacobian(mesh.positions[q[0]], mesh.positions[q[1]], mesh.positions[q[2]], mesh.positions[q[3]]));
-  }
+  for (int t : tets) worst = std::min(worst, scaled_jacobian(mesh, mesh.tets[t]));
   return worst;
 }
 
