@@ -309,6 +309,35 @@ TEST_CASE("the quality-floored projection brings a boundary vertex left short of
   }
 }
 
+TEST_CASE("a floored move stops where the vertex's star would fall under the floor, where the guard alone goes on flattening it", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);
+  const AabbTree tree(face_boxes(far_target));
+  TetMesh m = test::tet_ball(2);
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  const int v = guard.boundary().boundary_vertices().front();
+  const double worst_before = star_worst(m, v);
+  // Deep inwards: the guard's bisection stops only at a non-positive tet.
+  const Vec3 destination = 0.1 * m.positions[v];
+  const double floor = std::min(0.2, worst_before);
+
+  TetMesh unfloored = m;
+  MoveGuard plain(unfloored, far_target, tree, 0.5, GuardOptions{8});
+  REQUIRE(plain.move(v, destination, TargetCheck::kNone) != MoveOutcome::kUndone);
+  REQUIRE(star_worst(unfloored, v) < floor);  // else the floor below would have nothing to stop
+
+  BoundaryProjection floors;
+  floors.min_scaled_jacobian = 0.2;
+  floors.max_halvings = 8;
+  MoveStats stats;
+  const Vec3 from = m.positions[v];
+  const MoveOutcome o = move_keeping_floor(m, guard, v, destination, floors, TargetCheck::kNoCrossing, stats);
+  CHECK(stats.accepted + stats.bisected + stats.undone == 1);
+  CHECK(star_worst(m, v) >= floor);
+  CHECK(all_positive(m));
+  CHECK(o == MoveOutcome::kBisected);  // part of the way: the floor binds, but not at the start
+  CHECK(m.positions[v] != from);
+}
+
 struct NoSmoothing : Smoother {
   MoveStats smooth(TetMesh&, MoveGuard&) override { return {}; }
 };

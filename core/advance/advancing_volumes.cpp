@@ -28,6 +28,9 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
                          const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
   MoveStats stats;
   const EdgeSizing local(1.0, mesh);  // where the local target length is shorter, so is the longest step
+  BoundaryProjection floors;
+  floors.min_scaled_jacobian = o.advance_min_scaled_jacobian;
+  floors.max_halvings = o.guard.max_bisections;
   for (const auto& front : fronts) {
     // Directions and steps are taken from the front as it stands before any of its vertices moves:
     // normals recomputed after each neighbour's move would feed back and wrinkle the front.
@@ -44,7 +47,10 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       const int v = front[k];
       if (destination[k] == mesh.positions[v]) { ++stats.undone; continue; }
       const long long crossings_before = guard.refusals().target_crossing;
-      const MoveOutcome outcome = guard.move(v, destination[k], TargetCheck::kNoCrossing, stats);
+      const MoveOutcome outcome =
+          floors.min_scaled_jacobian > 0
+              ? move_keeping_floor(mesh, guard, v, destination[k], floors, TargetCheck::kNoCrossing, stats)
+              : guard.move(v, destination[k], TargetCheck::kNoCrossing, stats);
       // Held back by T itself (a crease or a narrow passage of T over the umbrella): the front needs
       // smaller faces here to follow T, so halve the local size, down to 2^-levels of l.
       if (o.blocked_refinement_levels > 0 && outcome != MoveOutcome::kAccepted &&

@@ -41,6 +41,12 @@ struct AdvanceOptions {
   // length halved (vertex attribute "size_scale", core/ops/edge_sizing.h), at most this many times,
   // so the front refines where it must bend around a crease or into a narrow part. 0 = off (thesis).
   int blocked_refinement_levels = 0;
+  // Every advance move keeps each tet of the vertex's star at this scaled Jacobian, or no worse than
+  // it was (the projection's floor rule, core/advance/boundary_projection.h), halving as the guard
+  // does. The guard alone keeps tets positive only, and a front pressed against a flat part of T
+  // flattens the tets behind it (table4, l = 2%: a tet of scaled Jacobian 0.0003 made by an advance
+  // at iteration 87; the loop ends at 0.0000). 0 = off (thesis).
+  double advance_min_scaled_jacobian = 0;
   int max_iterations = 1000;
   double timeout_seconds = 0;      // 0 = none
   long long max_tets = 0;          // 0 = none

@@ -23,11 +23,8 @@ bool keeps_floor(const FloorShape& before, const FloorShape& after, const Bounda
          after.min_dihedral_deg >= std::min(floors.min_dihedral_deg, before.min_dihedral_deg);
 }
 
-namespace {
-
-// Moves v toward p, halving, while every tet of its star keeps the floor rule; records the outcome.
-void move_keeping_quality(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& o,
-                          MoveStats& stats) {
+MoveOutcome move_keeping_floor(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& o,
+                               TargetCheck check, MoveStats& stats) {
   const std::vector<int> star = mesh.vertex_star(v);
   const Vec3 from = mesh.positions[v];
   std::vector<FloorShape> now(star.size());
@@ -42,16 +39,19 @@ void move_keeping_quality(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p,
     const Vec3 q = from + fraction * (p - from);
     if (q == from) break;
     if (!star_keeps_floor(q)) continue;  // the cheap test first
-    if (guard.place(v, q, TargetCheck::kNone)) {
+    if (guard.place(v, q, check)) {
       ++(k == 0 ? stats.accepted : stats.bisected);
-      return;
+      return k == 0 ? MoveOutcome::kAccepted : MoveOutcome::kBisected;
     }
   }
   ++stats.undone;
+  return MoveOutcome::kUndone;
 }
 
+namespace {
+
 void move_to(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& o, MoveStats& stats) {
-  if (o.min_scaled_jacobian > 0 || o.min_dihedral_deg > 0) move_keeping_quality(mesh, guard, v, p, o, stats);
+  if (o.min_scaled_jacobian > 0 || o.min_dihedral_deg > 0) move_keeping_floor(mesh, guard, v, p, o, TargetCheck::kNone, stats);
   else guard.move(v, p, TargetCheck::kNone, stats);
 }
 

@@ -48,4 +48,9 @@ FloorShape floor_shape(const TetMesh& mesh, int t, int v, const Vec3& p, const B
 // it already. With a default (perfect) `before` the floors are absolute.
 bool keeps_floor(const FloorShape& before, const FloorShape& after, const BoundaryProjection& floors);
 
+// Moves v toward p, halving up to floors.max_halvings times, where every tet of its star keeps the
+// floor rule and the guard accepts the position (with `check` against T); records the outcome.
+MoveOutcome move_keeping_floor(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& floors,
+                               TargetCheck check, MoveStats& stats);
+
 }  // namespace advol

@@ -40,6 +40,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.reactivation_factor = adv.number("reactivation_factor", c.reactivation_factor, 1.0, 100.0);
   c.blocked_refinement_levels = adv.integer("blocked_refinement_levels", c.blocked_refinement_levels, 0, 10);
   c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
+  c.advance_min_sj = adv.number("advance_min_sj", c.advance_min_sj, 0.0, 1.0);
   c.smoothing_after_advance = adv.integer("smoothing_after_advance", c.smoothing_after_advance, 0, 100);
   c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
   c.project_at_end = adv.boolean("project_at_end", c.project_at_end);
@@ -84,6 +85,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"refinement", full("refinement", refinement)},
       {"sizing", resolved_sizing_spec(sizing)},
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
+                   {"advance_min_sj", advance_min_sj},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},
                    {"reactivation_factor", reactivation_factor},
                    {"blocked_refinement_levels", blocked_refinement_levels},

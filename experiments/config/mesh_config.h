@@ -22,6 +22,7 @@ struct MeshConfig {
   double max_step = 1.0;        // ... at most this many l
   double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
   int max_bisections = 5;
+  double advance_min_sj = 0;     // advance moves keep stars at this SJ, or no worse; 0: off (thesis)
   int freeze_after_stalled_iterations = 0;  // 0: never (thesis)
   double reactivation_factor = 1.0;         // an inactive vertex turns active again beyond this x d (1: thesis)
   int blocked_refinement_levels = 0;        // halve l at fronts blocked by T, this many times at most (0: thesis)

@@ -148,6 +148,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
   o.ear_closing.merge_min_scaled_jacobian = config.ear_merge_min_sj;
   o.guard.max_bisections = config.max_bisections;
+  o.advance_min_scaled_jacobian = config.advance_min_sj;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
   o.reactivation_factor = config.reactivation_factor;
   o.blocked_refinement_levels = config.blocked_refinement_levels;
