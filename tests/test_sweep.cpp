@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <utility>
 #include <sstream>
 #include <thread>
 
@@ -378,7 +379,7 @@ TEST_CASE("sweep --emit-jobs: a Slurm array line and GNU parallel run the cells,
   CHECK(slurp(dir.file("log.txt")).find("2 done, 0 to run") != std::string::npos);
 }
 
-TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoother on the 14 developer models, every sizing and four ear-closing angles on the 35", "[sweep]") {
+TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoother on the 14 developer models, every sizing, four ear-closing angles and six advance-floor cells on the 35", "[sweep]") {
   const std::string beside_repo = fs::weakly_canonical(test::source_path("../shared/data")).string();
   if (fs::weakly_canonical(test::shared_data()).string() != beside_repo) {
     WARN("shared data is not beside the repository: the sweeps' relative globs cannot be checked");
@@ -423,6 +424,13 @@ TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoo
   for (const auto& c : ears.cells) angles.insert(c.config["advance"]["ear_closing_angle"].get<double>());
   CHECK(angles == std::set<double>{0, 60, 90, 120});  // off, and default.json's 90 among the others
   CHECK(ears.cells.size() == 35 * 4);
+
+  const Sweep floors = load_sweep(test::source_path("configs/sweeps/advance_floor.json"));
+  std::set<std::pair<double, double>> pairs;  // (advance floor, curvature term)
+  for (const auto& c : floors.cells)
+    pairs.insert({c.config["advance"]["advance_min_sj"].get<double>(), c.config["sizing"]["max_chord_deviation"].get<double>()});
+  CHECK(pairs == std::set<std::pair<double, double>>{{0, 0}, {0, 0.1}, {0.05, 0}, {0.05, 0.1}, {0.1, 0}, {0.1, 0.1}});
+  CHECK(floors.cells.size() == 35 * 6);
 }
 
 TEST_CASE("advol report draws curves, histograms and cut-aways from a finished sweep", "[report]") {
