@@ -10,9 +10,9 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <utility>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "core/io/input_error.h"
 #include "experiments/config/mesh_config.h"
