@@ -183,6 +183,39 @@ TEST_CASE("where M's local length is shorter, a vertex must come nearer to T to 
   for (int v = 1; v < 4; ++v) CHECK_FALSE(scaled[v].active);
 }
 
+// A target that is one point: every closest-point query answers it.
+struct PointTarget : ClosestPointQuery {
+  Vec3 at;
+  explicit PointTarget(const Vec3& p) : at(p) {}
+  ClosestPoint closest(const Vec3& p) const override {
+    ClosestPoint c;
+    c.point = at;
+    c.distance = (at - p).norm();
+    c.face = 0;
+    return c;
+  }
+  ClosestPoint closest_within(const Vec3& p, double) const override { return closest(p); }
+};
+
+TEST_CASE("a front vertex advances along its normal until it has stalled for the set number of iterations, then toward T", "[advance]") {
+  TetMesh m = test::tet_ball(1);
+  BoundaryIndex boundary;
+  boundary.build(m, 1.0);
+  const int v = boundary.boundary_vertices().front();
+  const Vec3 normal = boundary_vertex_normal(m, boundary, v);
+  // T's closest point off to the side of the normal, as for a vertex on a fold of M's front.
+  Vec3 side = normal.cross(Vec3(1, 0, 0));
+  if (side.norm() < 0.1) side = normal.cross(Vec3(0, 1, 0));
+  const PointTarget target(m.positions[v] + 0.3 * side.normalized() + 0.1 * normal);
+  const Vec3 to_target = (target.at - m.positions[v]).normalized();
+  REQUIRE(normal.dot(to_target) < 0.5);
+
+  CHECK((advance_direction(m, boundary, target, v, 1, 2) - normal).norm() < 1e-12);
+  CHECK((advance_direction(m, boundary, target, v, 2, 2) - to_target).norm() < 1e-12);
+  CHECK((advance_direction(m, boundary, target, v, 7, 2) - to_target).norm() < 1e-12);
+  CHECK((advance_direction(m, boundary, target, v, 7, 0) - normal).norm() < 1e-12);  // 0: the thesis's rule
+}
+
 TEST_CASE("start shapes are valid balls with the requested bounding-box diagonal", "[advance]") {
   const Vec3 centre(1, 2, 3);
   for (int level = 0; level <= 2; ++level) {

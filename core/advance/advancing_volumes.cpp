@@ -13,6 +13,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Per vertex: iterations in a row without progress (the freeze rule below; advance_direction reads it).
+constexpr const char* kStalledIterations = "stalled_iterations";
+
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // Mean length of the boundary edges at v: the local size that bounds a safe step.
@@ -23,11 +26,15 @@ double mean_boundary_edge(const TetMesh& mesh, const BoundaryIndex& boundary, in
   return ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
 }
 
-// Moves every vertex of every front one after another along its normal (thesis 3.3).
+// Moves every vertex of every front one after another along its normal (thesis 3.3), or toward T
+// where it has stalled (advance_direction).
 MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std::vector<int>>& fronts,
-                         const std::vector<VertexActivity>& activity, const AdvanceOptions& o) {
+                         const std::vector<VertexActivity>& activity, const ClosestPointQuery& closest,
+                         const AdvanceOptions& o) {
   MoveStats stats;
   const EdgeSizing local(1.0, mesh);  // where the local target length is shorter, so is the longest step
+  const std::vector<double>* stalled =
+      o.toward_target_after_stalled_iterations > 0 ? mesh.vertex_attributes.find(kStalledIterations) : nullptr;
   BoundaryProjection floors;
   floors.min_scaled_jacobian = o.advance_min_scaled_jacobian;
   floors.max_halvings = o.guard.max_bisections;
@@ -37,7 +44,8 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
     std::vector<Vec3> destination(front.size());
     for (size_t k = 0; k < front.size(); ++k) {
       const int v = front[k];
-      const Vec3 n = boundary_vertex_normal(mesh, guard.boundary(), v);
+      const Vec3 n = advance_direction(mesh, guard.boundary(), closest, v, stalled ? (*stalled)[v] : 0.0,
+                                       o.toward_target_after_stalled_iterations);
       double step = o.speed_factor * activity[v].distance;
       if (o.max_step > 0) step = std::min(step, o.max_step * local.at_vertex(v));
       if (o.max_step_local > 0) step = std::min(step, o.max_step_local * mean_boundary_edge(mesh, guard.boundary(), v));
@@ -114,7 +122,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       // displacement alone is blind to the last approach to T, where steps shrink with the distance.
       // Both are net measures: smoothing can undo an advance, so a vertex may move every iteration
       // and still make no progress.
-      std::vector<double>& stalled = mesh.vertex_attributes.get_or_add("stalled_iterations");
+      std::vector<double>& stalled = mesh.vertex_attributes.get_or_add(kStalledIterations);
       std::vector<double>& best = mesh.vertex_attributes.get_or_add("best_distance", 0.0);
       std::vector<double>* anchor[3] = {&mesh.vertex_attributes.get_or_add("progress_anchor_x"),
                                         &mesh.vertex_attributes.get_or_add("progress_anchor_y"),
@@ -155,7 +163,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       break;
     }
     const MoveGuard::Refusals refused_before = guard.refusals();
-    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, o);
+    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, in.queries.closest, o);
     rep.advance_refusals = guard.refusals() - refused_before;
     rep.seconds.advance = since(t);
 

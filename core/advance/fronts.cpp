@@ -17,6 +17,15 @@ Vec3 boundary_vertex_normal(const TetMesh& mesh, const BoundaryIndex& boundary, 
   return len > 0 ? Vec3(n / len) : Vec3::Zero();
 }
 
+Vec3 advance_direction(const TetMesh& mesh, const BoundaryIndex& boundary, const ClosestPointQuery& closest, int v,
+                       double stalled_iterations, int toward_target_after) {
+  if (toward_target_after > 0 && stalled_iterations >= toward_target_after) {
+    const ClosestPoint c = closest.closest(mesh.positions[v]);
+    if (c.distance > 0) return (c.point - mesh.positions[v]) / c.distance;
+  }
+  return boundary_vertex_normal(mesh, boundary, v);
+}
+
 std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
                                               const TargetQueries& target, const ActivityOptions& options) {
   std::vector<VertexActivity> activity(mesh.num_vertices());

@@ -28,6 +28,11 @@ struct TargetQueries {
 // Area-weighted outward normal of boundary vertex v (unit; zero if the umbrella is degenerate).
 Vec3 boundary_vertex_normal(const TetMesh& mesh, const BoundaryIndex& boundary, int v);
 
+// The direction front vertex v advances in: its normal (thesis 3.3) or, once it has made no progress
+// for `toward_target_after` iterations (0: never), toward its closest point of T (unit either way).
+Vec3 advance_direction(const TetMesh& mesh, const BoundaryIndex& boundary, const ClosestPointQuery& closest, int v,
+                       double stalled_iterations, int toward_target_after);
+
 // Activity of every vertex (inactive for interior ones), by the thesis rule: active while D(v) > d,
 // else confirmed inactive only if the ray along the normal reaches T within d.
 std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,

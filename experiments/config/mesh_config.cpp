@@ -37,6 +37,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.max_step = adv.number("max_step", c.max_step, 1e-3, 100.0);
   c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
   c.freeze_after_stalled_iterations = adv.integer("freeze_after_stalled_iterations", c.freeze_after_stalled_iterations, 0, 100000);
+  c.toward_target_after_stalled = adv.integer("toward_target_after_stalled", c.toward_target_after_stalled, 0, 100000);
   c.reactivation_factor = adv.number("reactivation_factor", c.reactivation_factor, 1.0, 100.0);
   c.blocked_refinement_levels = adv.integer("blocked_refinement_levels", c.blocked_refinement_levels, 0, 10);
   c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
@@ -87,6 +88,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
                    {"advance_min_sj", advance_min_sj},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},
+                   {"toward_target_after_stalled", toward_target_after_stalled},
                    {"reactivation_factor", reactivation_factor},
                    {"blocked_refinement_levels", blocked_refinement_levels},
                    {"smoothing_after_advance", smoothing_after_advance},

@@ -24,6 +24,7 @@ struct MeshConfig {
   int max_bisections = 5;
   double advance_min_sj = 0;     // advance moves keep stars at this SJ, or no worse; 0: off (thesis)
   int freeze_after_stalled_iterations = 0;  // 0: never (thesis)
+  int toward_target_after_stalled = 0;      // stalled this many iterations: move toward T's closest point; 0: never (thesis)
   double reactivation_factor = 1.0;         // an inactive vertex turns active again beyond this x d (1: thesis)
   int blocked_refinement_levels = 0;        // halve l at fronts blocked by T, this many times at most (0: thesis)
   int smoothing_after_advance = 1;

@@ -150,6 +150,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.guard.max_bisections = config.max_bisections;
   o.advance_min_scaled_jacobian = config.advance_min_sj;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
+  o.toward_target_after_stalled_iterations = config.toward_target_after_stalled;
   o.reactivation_factor = config.reactivation_factor;
   o.blocked_refinement_levels = config.blocked_refinement_levels;
 
