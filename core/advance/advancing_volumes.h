@@ -34,8 +34,8 @@ struct AdvanceOptions {
   int freeze_after_stalled_iterations = 0;
   // A front vertex that made no progress this many iterations in a row moves toward its closest point
   // of T instead of along its normal: the vertices the advance left frozen short of T mostly have
-  // normals that do not point at T (mouse, l = 2%: of the 12 farthest, 0.6-1.4 l from T, the cosine
-  // between normal and direction to T was -0.5 to 0.5 for 11; umbrellas of 3-6 faces). Moving every
+  // normals that do not point at T (mouse, l = 2%: of the 12 farthest, 0.46-1.41 l from T, 10 had
+  // normals 60-120 degrees off the direction to T; umbrellas of 3-11 faces). Moving every
   // vertex that way wrinkles the fronts (tried and dropped, README). 0 = never (thesis).
   int toward_target_after_stalled_iterations = 0;
   // Hysteresis: a vertex that was inactive stays inactive until its distance to T exceeds
