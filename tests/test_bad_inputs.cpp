@@ -419,6 +419,11 @@ TEST_CASE("malformed configs: exit 2 and one line naming the config or the key, 
   refused_file("unknown_red_scope.json", R"({"refinement": {"name": "thesis_red", "scope": "everything"}})",
                "refinement.scope", "active_front");
   refused_file("unknown_smoother.json", R"({"smoother": {"name": 3}})", "smoother", "");
+  refused_file("toward_without_freeze.json", R"({"advance": {"toward_target_after_stalled": 2}})",
+               "advance.toward_target_after_stalled", "must be below advance.freeze_after_stalled_iterations (0)");
+  refused_file("toward_after_freeze.json",
+               R"({"advance": {"toward_target_after_stalled": 5, "freeze_after_stalled_iterations": 5}})",
+               "advance.toward_target_after_stalled", "must be below advance.freeze_after_stalled_iterations (5)");
 
   require_one_line_refusal(run_tool(dir, run + " --config " + quote(dir.file("missing.json"))), dir.file("missing.json"),
                            "cannot open config");

@@ -38,6 +38,11 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
   c.freeze_after_stalled_iterations = adv.integer("freeze_after_stalled_iterations", c.freeze_after_stalled_iterations, 0, 100000);
   c.toward_target_after_stalled = adv.integer("toward_target_after_stalled", c.toward_target_after_stalled, 0, 100000);
+  // Stalls are counted by the freeze rule, and a vertex frozen first never turns toward T.
+  if (c.toward_target_after_stalled > 0 &&
+      (c.freeze_after_stalled_iterations == 0 || c.toward_target_after_stalled >= c.freeze_after_stalled_iterations))
+    throw InputError("advance.toward_target_after_stalled: must be below advance.freeze_after_stalled_iterations (" +
+                     std::to_string(c.freeze_after_stalled_iterations) + "), which counts the stalls; 0 turns it off");
   c.reactivation_factor = adv.number("reactivation_factor", c.reactivation_factor, 1.0, 100.0);
   c.blocked_refinement_levels = adv.integer("blocked_refinement_levels", c.blocked_refinement_levels, 0, 10);
   c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
