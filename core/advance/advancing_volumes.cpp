@@ -33,8 +33,7 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
                          const AdvanceOptions& o) {
   MoveStats stats;
   const EdgeSizing local(1.0, mesh);  // where the local target length is shorter, so is the longest step
-  const std::vector<double>* stalled =
-      o.toward_target_after_stalled_iterations > 0 ? mesh.vertex_attributes.find(kStalledIterations) : nullptr;
+  const std::vector<double>* stalled = mesh.vertex_attributes.find(kStalledIterations);
   BoundaryProjection floors;
   floors.min_scaled_jacobian = o.advance_min_scaled_jacobian;
   floors.max_halvings = o.guard.max_bisections;
@@ -55,10 +54,7 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       const int v = front[k];
       if (destination[k] == mesh.positions[v]) { ++stats.undone; continue; }
       const long long crossings_before = guard.refusals().target_crossing;
-      const MoveOutcome outcome =
-          floors.min_scaled_jacobian > 0
-              ? move_keeping_floor(mesh, guard, v, destination[k], floors, TargetCheck::kNoCrossing, stats)
-              : guard.move(v, destination[k], TargetCheck::kNoCrossing, stats);
+      const MoveOutcome outcome = move_keeping_floor(mesh, guard, v, destination[k], floors, TargetCheck::kNoCrossing, stats);
       // Held back by T itself (a crease or a narrow passage of T over the umbrella): the front needs
       // smaller faces here to follow T, so halve the local size, down to 2^-levels of l.
       if (o.blocked_refinement_levels > 0 && outcome != MoveOutcome::kAccepted &&

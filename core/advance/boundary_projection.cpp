@@ -25,6 +25,7 @@ bool keeps_floor(const FloorShape& before, const FloorShape& after, const Bounda
 
 MoveOutcome move_keeping_floor(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& o,
                                TargetCheck check, MoveStats& stats) {
+  if (!(o.min_scaled_jacobian > 0 || o.min_dihedral_deg > 0)) return guard.move(v, p, check, stats);
   const std::vector<int> star = mesh.vertex_star(v);
   const Vec3 from = mesh.positions[v];
   std::vector<FloorShape> now(star.size());
@@ -48,15 +49,6 @@ MoveOutcome move_keeping_floor(TetMesh& mesh, MoveGuard& guard, int v, const Vec
   return MoveOutcome::kUndone;
 }
 
-namespace {
-
-void move_to(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& o, MoveStats& stats) {
-  if (o.min_scaled_jacobian > 0 || o.min_dihedral_deg > 0) move_keeping_floor(mesh, guard, v, p, o, TargetCheck::kNone, stats);
-  else guard.move(v, p, TargetCheck::kNone, stats);
-}
-
-}  // namespace
-
 MoveStats project_boundary_onto_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                        const BoundaryProjection& o) {
   MoveStats stats;
@@ -67,7 +59,7 @@ MoveStats project_boundary_onto_target(TetMesh& mesh, MoveGuard& guard, const Cl
     const double s = local.at_vertex(v);
     if (o.min_distance > 0 && c.distance <= s * o.min_distance) continue;
     if (c.distance > s * o.max_distance) continue;
-    move_to(mesh, guard, v, c.point, o, stats);
+    move_keeping_floor(mesh, guard, v, c.point, o, TargetCheck::kNone, stats);
   }
   return stats;
 }

@@ -49,7 +49,8 @@ FloorShape floor_shape(const TetMesh& mesh, int t, int v, const Vec3& p, const B
 bool keeps_floor(const FloorShape& before, const FloorShape& after, const BoundaryProjection& floors);
 
 // Moves v toward p, halving up to floors.max_halvings times, where every tet of its star keeps the
-// floor rule and the guard accepts the position (with `check` against T); records the outcome.
+// floor rule and the guard accepts the position (with `check` against T); records the outcome. With
+// both floors 0 it is the guard's own bisecting move.
 MoveOutcome move_keeping_floor(TetMesh& mesh, MoveGuard& guard, int v, const Vec3& p, const BoundaryProjection& floors,
                                TargetCheck check, MoveStats& stats);
 
