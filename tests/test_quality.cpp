@@ -295,6 +295,32 @@ TEST_CASE("mesh quality and surface distance do not depend on the thread count",
   CHECK(d1.hausdorff == d2.hausdorff);
 }
 
+TEST_CASE("the per-iteration brief of mesh quality is mesh_quality's figures bit for bit", "[quality]") {
+  TetMesh m = jittered_grid(8);
+  // One inverted and one flat tet beside the grid, so the counts and the minimum are not trivial.
+  const int base = m.add_vertex(Vec3(20, 0, 0));
+  m.add_vertex(Vec3(21, 0, 0));
+  m.add_vertex(Vec3(20, 1, 0));
+  m.add_vertex(Vec3(20, 0, 1));
+  for (const Vec3& p : {Vec3(30, 0, 0), Vec3(31, 0, 0), Vec3(30, 1, 0), Vec3(31, 1, 0)}) m.add_vertex(p);
+  m.add_tet({base, base + 2, base + 1, base + 3});  // inverted
+  m.add_tet({base + 4, base + 5, base + 6, base + 7});  // flat
+  m.rebuild_adjacency();
+  const MeshQuality full = mesh_quality(m);
+  const MeshQualityBrief brief = mesh_quality_brief(m);
+  CHECK(brief.tets == full.tets);
+  CHECK(brief.vertices == full.vertices);
+  CHECK(brief.min_sj == full.scaled_jacobian.min);
+  CHECK(brief.mean_sj == full.scaled_jacobian.mean);
+  CHECK(brief.min_dihedral_deg == full.min_dihedral_deg.min);
+  CHECK(brief.inverted == full.inverted);
+  CHECK(brief.degenerate == full.degenerate);
+  CHECK(brief.total_volume == full.total_volume);
+  CHECK(brief.inverted == 1);
+  CHECK(brief.degenerate == 1);
+  CHECK(brief.min_sj < 0);
+}
+
 TEST_CASE("Hausdorff distance between an icosphere and the same scaled by 1.01 is 0.01", "[quality]") {
   const TriMesh inner = icosphere(3, 1.0);   // 1280 faces, vertices on the unit sphere
   const TriMesh outer = icosphere(3, 1.01);

@@ -75,8 +75,8 @@ void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
 }
 
 void record_stage(AdvanceResult& result, const char* stage) {
-  const MeshQuality q = mesh_quality(result.mesh);
-  result.end_stages.push_back({stage, q.scaled_jacobian.min, q.min_dihedral_deg.min});
+  const MeshQualityBrief q = mesh_quality_brief(result.mesh);
+  result.end_stages.push_back({stage, q.min_sj, q.min_dihedral_deg});
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "core/quality/mesh_quality.h"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -21,34 +24,64 @@ std::vector<TetQuality> per_tet_quality(const TetMesh& mesh) {
   return q;
 }
 
-MeshQuality mesh_quality(const TetMesh& mesh) {
-  MeshQuality out;
+namespace {
+
+std::vector<int> live_tets(const TetMesh& mesh) {
   std::vector<int> live;
   live.reserve(mesh.tet_slots());
   for (int t = 0; t < mesh.tet_slots(); ++t) if (mesh.alive(t)) live.push_back(t);
+  return live;
+}
+
+long vertices_used(const TetMesh& mesh, const std::vector<int>& live) {
+  std::vector<char> used(mesh.num_vertices(), 0);
+  for (int t : live) for (int v : mesh.tets[t]) used[v] = 1;
+  long count = 0;
+  for (char u : used) count += u;
+  return count;
+}
+
+// Calls measure(k, a, b, c, d) with the corners of the k-th live tet, in parallel.
+template <class Measure>
+void measure_live_tets(const TetMesh& mesh, const std::vector<int>& live, Measure measure) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, live.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t k = r.begin(); k != r.end(); ++k) {
+      const Tet& v = mesh.tets[live[k]];
+      measure(k, mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]], mesh.positions[v[3]]);
+    }
+  });
+}
+
+// Minimum and mean of the finite values, as summarize() computes them.
+std::pair<double, double> finite_min_and_mean(const std::vector<double>& values) {
+  std::vector<double> finite;
+  finite.reserve(values.size());
+  for (double v : values) if (std::isfinite(v)) finite.push_back(v);
+  if (finite.empty()) return {0.0, 0.0};
+  return {*std::min_element(finite.begin(), finite.end()), deterministic_sum(finite) / static_cast<double>(finite.size())};
+}
+
+}  // namespace
+
+MeshQuality mesh_quality(const TetMesh& mesh) {
+  MeshQuality out;
+  const std::vector<int> live = live_tets(mesh);
   const size_t n = live.size();
   out.tets = static_cast<long>(n);
 
   std::vector<double> sj(n), min_dihedral(n), max_dihedral(n), radius(n), volume(n);
   std::vector<signed char> orientation(n);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t k = r.begin(); k != r.end(); ++k) {
-      const Tet& v = mesh.tets[live[k]];
-      const Vec3 &a = mesh.positions[v[0]], &b = mesh.positions[v[1]], &c = mesh.positions[v[2]],
-                 &d = mesh.positions[v[3]];
-      const TetQuality q = tet_quality(a, b, c, d);
-      sj[k] = q.scaled_jacobian;
-      min_dihedral[k] = q.min_dihedral_deg;
-      max_dihedral[k] = q.max_dihedral_deg;
-      radius[k] = q.radius_ratio;
-      volume[k] = q.volume;
-      orientation[k] = static_cast<signed char>(orient3d(a, b, c, d));
-    }
+  measure_live_tets(mesh, live, [&](size_t k, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    const TetQuality q = tet_quality(a, b, c, d);
+    sj[k] = q.scaled_jacobian;
+    min_dihedral[k] = q.min_dihedral_deg;
+    max_dihedral[k] = q.max_dihedral_deg;
+    radius[k] = q.radius_ratio;
+    volume[k] = q.volume;
+    orientation[k] = static_cast<signed char>(orient3d(a, b, c, d));
   });
 
-  std::vector<char> used(mesh.num_vertices(), 0);
-  for (int t : live) for (int v : mesh.tets[t]) used[v] = 1;
-  for (char u : used) out.vertices += u;
+  out.vertices = vertices_used(mesh, live);
 
   for (size_t k = 0; k < n; ++k) {
     if (orientation[k] < 0) ++out.inverted;
@@ -60,6 +93,32 @@ MeshQuality mesh_quality(const TetMesh& mesh) {
   out.min_dihedral_deg = summarize(min_dihedral, kMinDihedralRange[0], kMinDihedralRange[1]);
   out.max_dihedral_deg = summarize(max_dihedral, kMaxDihedralRange[0], kMaxDihedralRange[1]);
   out.radius_ratio = summarize(radius, kRadiusRatioRange[0], kRadiusRatioRange[1]);
+  return out;
+}
+
+MeshQualityBrief mesh_quality_brief(const TetMesh& mesh) {
+  MeshQualityBrief out;
+  const std::vector<int> live = live_tets(mesh);
+  const size_t n = live.size();
+  out.tets = static_cast<long>(n);
+  std::vector<double> sj(n), min_dihedral(n), volume(n);
+  std::vector<signed char> orientation(n);
+  measure_live_tets(mesh, live, [&](size_t k, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    // The same calls tet_quality() makes for these three measures.
+    sj[k] = tet_scaled_jacobian(a, b, c, d);
+    const auto angles = tet_dihedral_angles_deg(a, b, c, d);
+    min_dihedral[k] = *std::min_element(angles.begin(), angles.end());
+    volume[k] = tet_signed_volume(a, b, c, d);
+    orientation[k] = static_cast<signed char>(orient3d(a, b, c, d));
+  });
+  out.vertices = vertices_used(mesh, live);
+  for (signed char o : orientation) {
+    if (o < 0) ++out.inverted;
+    else if (o == 0) ++out.degenerate;
+  }
+  out.total_volume = deterministic_sum(volume);
+  std::tie(out.min_sj, out.mean_sj) = finite_min_and_mean(sj);
+  out.min_dihedral_deg = finite_min_and_mean(min_dihedral).first;
   return out;
 }
 

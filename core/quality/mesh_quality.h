@@ -34,6 +34,20 @@ std::vector<TetQuality> per_tet_quality(const TetMesh& mesh);
 
 MeshQuality mesh_quality(const TetMesh& mesh);
 
+// The figures recorded after every iteration and end-of-run stage, bit for bit mesh_quality's (min and
+// mean over the finite values, exact orientation counts), without its percentiles, histograms, radius
+// and mean ratios: sorting every tet's four measures each iteration was a tenth of a run (bone, l = 2%).
+struct MeshQualityBrief {
+  long tets = 0;
+  long vertices = 0;
+  double min_sj = 0, mean_sj = 0;  // over the finite scaled Jacobians (0 if none)
+  double min_dihedral_deg = 0;     // over the finite minimum dihedral angles (0 if none)
+  long inverted = 0;               // exact orient3d < 0
+  long degenerate = 0;             // exact orient3d == 0
+  double total_volume = 0;
+};
+MeshQualityBrief mesh_quality_brief(const TetMesh& mesh);
+
 // The smallest scaled Jacobian of a few tets (1 if there are none), for local operators weighing a
 // plan: of tets a plan would create, or of live tets by slot (the ones it would replace).
 double worst_scaled_jacobian(const TetMesh& mesh, const std::vector<Tet>& tets);

@@ -21,7 +21,7 @@ BoundaryDistance boundary_vertex_distance(const TetMesh& mesh, const ClosestPoin
 }
 
 nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, const TargetFacts& target) {
-  const MeshQuality q = mesh_quality(mesh);
+  const MeshQualityBrief q = mesh_quality_brief(mesh);
   const BoundaryDistance dist = boundary_vertex_distance(mesh, target.closest);
   auto moves = [](const MoveStats& m) {
     return nlohmann::json{{"accepted", m.accepted}, {"bisected", m.bisected}, {"undone", m.undone}};
@@ -49,9 +49,9 @@ nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, 
       {"refine", {{"long_edges", r.refine.long_edges}, {"splits", r.refine.splits},
                   {"collapses", r.refine.collapses}, {"peeled", r.refine.peeled}, {"flips", r.refine.flips},
                   {"postponed", r.refine.postponed}, {"unflippable", r.refine.unflippable}}},
-      {"min_sj", q.scaled_jacobian.min},
-      {"mean_sj", q.scaled_jacobian.mean},
-      {"min_dihedral_deg", q.min_dihedral_deg.min},
+      {"min_sj", q.min_sj},
+      {"mean_sj", q.mean_sj},
+      {"min_dihedral_deg", q.min_dihedral_deg},
       {"inverted_tets", q.inverted + q.degenerate},
       {"max_distance_rel", target.diagonal > 0 ? dist.max / target.diagonal : 0},
       {"mean_distance_rel", target.diagonal > 0 ? dist.mean / target.diagonal : 0},
