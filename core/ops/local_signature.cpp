@@ -15,6 +15,13 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
   return h ^ (h >> 31);
 }
 
+// A bijection of h for a fixed x and of x for a fixed h (xor, odd multiply, xorshift), so two
+// sequences that differ in one word always end in different lanes.
+std::uint64_t lane_step(std::uint64_t h, std::uint64_t x) {
+  h = (h ^ x) * 0x9e3779b97f4a7c15ULL;
+  return h ^ (h >> 29);
+}
+
 std::uint64_t bits(double x) {
   std::uint64_t b;
   std::memcpy(&b, &x, sizeof b);
@@ -24,7 +31,10 @@ std::uint64_t bits(double x) {
 }  // namespace
 
 std::uint64_t star_signature(const TetMesh& mesh, int centre, const std::vector<int>& star, std::uint64_t seed) {
-  std::uint64_t h = mix(seed, star.size());
+  // Three running lanes, one per coordinate, each advanced by lane_step (cheaper than mix, and
+  // independent, so they overlap in the pipeline: the fingerprint is taken for every vertex in every
+  // smoothing pass); mix joins them at the end so every bit reaches the result.
+  std::uint64_t hx = star.size(), hy = 0, hz = 0;
   for (int t : star) {
     const Tet& v = mesh.tets[t];
     std::uint64_t flags = 0;
@@ -32,13 +42,15 @@ std::uint64_t star_signature(const TetMesh& mesh, int centre, const std::vector<
       flags |= static_cast<std::uint64_t>(mesh.neighbours[t][i] == kNoTet) << i;
       flags |= static_cast<std::uint64_t>(v[i] == centre) << (4 + i);
     }
-    h = mix(h, flags);
+    hx = lane_step(hx, flags);
     for (int u : v) {
       const Vec3& p = mesh.positions[u];
-      h = mix(mix(mix(h, bits(p.x())), bits(p.y())), bits(p.z()));
+      hx = lane_step(hx, bits(p.x()));
+      hy = lane_step(hy, bits(p.y()));
+      hz = lane_step(hz, bits(p.z()));
     }
   }
-  return h;
+  return mix(mix(mix(seed, hx), hy), hz);
 }
 
 }  // namespace advol
