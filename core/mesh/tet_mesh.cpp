@@ -163,20 +163,26 @@ std::vector<char> TetMesh::boundary_vertex_flags() const {
 }
 
 std::vector<int> TetMesh::vertex_star(int v) const {
+  std::vector<int> star;
+  star.reserve(32);
+  vertex_star(v, star);
+  return star;
+}
+
+void TetMesh::vertex_star(int v, std::vector<int>& star) const {
   // Membership of the growing star by stamp: the hottest query of the refinement and smoothing loops,
   // where a linear search of the star per neighbour cost a fifth of a run. One stamp array per thread
   // (sized to the largest mesh seen), so concurrent queries on one mesh are safe.
   thread_local std::vector<unsigned> seen;
   thread_local unsigned stamp = 0;
-  std::vector<int> star;
+  star.clear();
   const int start = vertex_tet[v];
-  if (start == kNoTet) return star;
+  if (start == kNoTet) return;
   if (seen.size() < tets.size()) seen.resize(tets.size() + tets.size() / 2, 0);
   if (++stamp == 0) {  // wrapped: old stamps could collide
     std::fill(seen.begin(), seen.end(), 0);
     stamp = 1;
   }
-  star.reserve(32);
   star.push_back(start);
   seen[start] = stamp;
   for (size_t k = 0; k < star.size(); ++k) {
@@ -191,7 +197,6 @@ std::vector<int> TetMesh::vertex_star(int v) const {
       }
     }
   }
-  return star;
 }
 
 std::vector<int> TetMesh::edge_shell(int a, int b) const {

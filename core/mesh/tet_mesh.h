@@ -76,6 +76,8 @@ class TetMesh {
   std::vector<char> boundary_vertex_flags() const;
   // Live tets around vertex v, found by walking the neighbour table from vertex_tet[v].
   std::vector<int> vertex_star(int v) const;
+  // The same into `star` (cleared first), for loops over every vertex that reuse one buffer.
+  void vertex_star(int v, std::vector<int>& star) const;
   // Live tets containing both a and b (the shell of edge ab); empty if there is no such edge.
   std::vector<int> edge_shell(int a, int b) const;
   bool is_boundary_vertex(int v) const;

@@ -102,23 +102,26 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   const double p_exp = options_.exponent;
   const std::vector<double>* active = mesh.vertex_attributes.find("active");
   const std::vector<double>* distance = mesh.vertex_attributes.find("distance_to_target");
+  std::vector<int> star;  // one buffer for every vertex's star: no allocation per vertex
+  star.reserve(64);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (mesh.vertex_tet[v] == kNoTet) continue;
     const bool on_boundary = boundary.is_boundary_vertex(v);
     if (on_boundary && !options_.smooth_boundary) continue;
-    const std::vector<int> star = mesh.vertex_star(v);
-    const double h_edge = mean_star_edge_length(mesh, star, v);
-    if (!(h_edge > 0)) continue;
+    mesh.vertex_star(v, star);
     const bool on_front = on_boundary && active && (*active)[v] > 0;
     if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
     // Off the front, a vertex whose line search found no lower energy last time, in a star that has
-    // not changed by a bit since, would find none again: skip it (the same outcome, without the work).
+    // not changed by a bit since, would find none again: skip it (the same outcome, without the work;
+    // it passed the edge-length check below then, so it would now).
     const std::uint64_t signature = on_front ? 0 : star_signature(mesh, v, star, on_boundary ? 1 : 0);
     if (!on_front && settled_last_pass.count(signature)) {
       settled_.insert(signature);
       ++skipped_settled_;
       continue;
     }
+    const double h_edge = mean_star_edge_length(mesh, star, v);
+    if (!(h_edge > 0)) continue;
     // Set once a trial step lowers the energy: from then on the guard decides, and its verdict
     // depends on the rest of the mesh, which the signature does not cover.
     bool lowered_energy = false;
