@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <nlohmann/json.hpp>
 
 #include <tbb/task_arena.h>
@@ -293,6 +294,25 @@ TEST_CASE("mesh quality and surface distance do not depend on the thread count",
   CHECK(d1.mesh_to_target.mean == d2.mesh_to_target.mean);
   CHECK(d1.target_to_mesh.mean == d2.target_to_mesh.mean);
   CHECK(d1.hausdorff == d2.hausdorff);
+}
+
+TEST_CASE("tet_mean_ratio_below agrees with tet_mean_ratio < threshold, also at the threshold itself", "[quality]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int below = 0, above = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double scale = std::ldexp(1.0, static_cast<int>(rng() % 40) - 20);  // tiny to large tets
+    Vec3 p[4];
+    for (auto& x : p) x = scale * Vec3(u(rng), u(rng), u(rng));
+    const double r = tet_mean_ratio(p[0], p[1], p[2], p[3]);
+    for (double t : {0.8, 0.3, 1.0, r, std::nextafter(r, 2.0), std::nextafter(r, -2.0)}) {
+      const bool expected = r < t;
+      REQUIRE(tet_mean_ratio_below(p[0], p[1], p[2], p[3], t) == expected);
+      (expected ? below : above)++;
+    }
+  }
+  CHECK(below > 1000);
+  CHECK(above > 1000);
 }
 
 TEST_CASE("the per-iteration brief of mesh quality is mesh_quality's figures bit for bit", "[quality]") {

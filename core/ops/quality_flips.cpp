@@ -21,6 +21,11 @@ double tet_shape(const TetMesh& m, int t) {
   return tet_mean_ratio(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]);
 }
 
+bool shape_below(const TetMesh& m, int t, double threshold) {
+  const Tet& v = m.tets[t];
+  return tet_mean_ratio_below(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]], threshold);
+}
+
 double min_shape(const TetMesh& m, const std::vector<int>& tets) {
   double q = 1;
   for (int t : tets) q = std::min(q, tet_shape(m, t));
@@ -91,10 +96,10 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o) {
     const long long before = s.total();
     std::vector<int> bad;
     for (int t = 0; t < mesh.tet_slots(); ++t)
-      if (mesh.alive(t) && tet_shape(mesh, t) < o.threshold) bad.push_back(t);
+      if (mesh.alive(t) && shape_below(mesh, t, o.threshold)) bad.push_back(t);
     failed_at.resize(mesh.tets.size(), TouchClock::kNever);  // 2-3 flips add slots
     for (int t : bad) {
-      if (!mesh.alive(t) || !(tet_shape(mesh, t) < o.threshold)) continue;
+      if (!mesh.alive(t) || !shape_below(mesh, t, o.threshold)) continue;
       if (clock.untouched_since(mesh.tets[t], failed_at[t])) continue;  // nothing around it changed
       const std::uint64_t when = clock.now();
       const FlipTry f = improve_around(mesh, t, o, s);

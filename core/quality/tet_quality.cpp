@@ -17,6 +17,12 @@ double determinant(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 
 double sign_of(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
 
+// In tet_mean_ratio's order of additions, so callers that need the sum get its bits.
+double squared_edge_sum(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() + (c - b).squaredNorm() +
+         (d - b).squaredNorm() + (d - c).squaredNorm();
+}
+
 }  // namespace
 
 double tet_signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -82,10 +88,21 @@ double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 }
 
 double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return tet_mean_ratio(tet_signed_volume(a, b, c, d), squared_edge_sum(a, b, c, d));
+}
+
+bool tet_mean_ratio_below(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, double threshold) {
   const double volume = tet_signed_volume(a, b, c, d);
-  const double edges2 = (b - a).squaredNorm() + (c - a).squaredNorm() + (d - a).squaredNorm() +
-                        (c - b).squaredNorm() + (d - b).squaredNorm() + (d - c).squaredNorm();
-  return tet_mean_ratio(volume, edges2);
+  const double edges2 = squared_edge_sum(a, b, c, d);
+  if (volume > 0 && threshold > 0 && threshold <= 1) {
+    // mean ratio >= threshold  <=>  9 V^2 >= (threshold S / 12)^3 (the min with 1 cannot matter).
+    const double cubed = 9.0 * volume * volume, k = threshold * edges2 / 12.0, bound = k * k * k;
+    if (std::isnormal(cubed) && std::isnormal(bound)) {
+      if (cubed > bound * (1 + 1e-9)) return false;
+      if (cubed < bound * (1 - 1e-9)) return true;
+    }
+  }
+  return tet_mean_ratio(volume, edges2) < threshold;
 }
 
 double tet_mean_ratio(double volume, double edges2) {

@@ -39,6 +39,9 @@ double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 // The same from a tet's signed volume and sum of squared edge lengths, for callers that have both.
 double tet_mean_ratio(double signed_volume, double squared_edges);
+// Exactly tet_mean_ratio(a, b, c, d) < threshold, without the cube root where the cubed comparison
+// decides by a margin a million times the rounding of either side: for scans over every tet.
+bool tet_mean_ratio_below(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, double threshold);
 
 TetQuality tet_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
