@@ -6,7 +6,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include <tbb/parallel_sort.h>
+
 #include "core/ops/edge_split.h"
+#include "core/ops/tet_scan.h"
 
 namespace advol {
 namespace {
@@ -33,9 +36,7 @@ LongestEdgeStats longest_edge_bisection(TetMesh& mesh, const EdgeSizing& sizing,
     throw std::invalid_argument("longest_edge_bisection: max_edge_length must be positive and finite");
   LongestEdgeStats stats;
   for (int pass = 0; pass < options.max_passes; ++pass) {
-    std::vector<Candidate> candidates;
-    for (int t = 0; t < mesh.tet_slots(); ++t) {
-      if (!mesh.alive(t)) continue;
+    std::vector<Candidate> candidates = scan_live_tets<Candidate>(mesh, [&](int t, std::vector<Candidate>& found) {
       const Tet& v = mesh.tets[t];
       // The edge most over its own bound (with one global bound: the longest edge).
       Candidate best{-1.0, {0, 0}};
@@ -50,10 +51,11 @@ LongestEdgeStats longest_edge_bisection(TetMesh& mesh, const EdgeSizing& sizing,
           best_excess = excess;
         }
       }
-      if (best_excess > 1) candidates.push_back(best);
-    }
+      if (best_excess > 1) found.push_back(best);
+    });
     if (candidates.empty()) break;
-    std::sort(candidates.begin(), candidates.end());
+    // Copies of one edge are equal in every field, so any sort orders the distinct ones alike.
+    tbb::parallel_sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     stats.long_edges += static_cast<long long>(candidates.size());
     ++stats.passes;

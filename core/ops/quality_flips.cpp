@@ -5,6 +5,7 @@
 
 #include "core/ops/flips.h"
 #include "core/ops/local_topology.h"
+#include "core/ops/tet_scan.h"
 #include "core/ops/touch_clock.h"
 #include "core/quality/tet_quality.h"
 
@@ -94,9 +95,9 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o) {
   for (int pass = 0; pass < o.max_passes; ++pass) {
     ++s.passes;
     const long long before = s.total();
-    std::vector<int> bad;
-    for (int t = 0; t < mesh.tet_slots(); ++t)
-      if (mesh.alive(t) && shape_below(mesh, t, o.threshold)) bad.push_back(t);
+    const std::vector<int> bad = scan_live_tets<int>(mesh, [&](int t, std::vector<int>& found) {
+      if (shape_below(mesh, t, o.threshold)) found.push_back(t);
+    });
     failed_at.resize(mesh.tets.size(), TouchClock::kNever);  // 2-3 flips add slots
     for (int t : bad) {
       if (!mesh.alive(t) || !shape_below(mesh, t, o.threshold)) continue;

@@ -7,7 +7,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include <tbb/parallel_sort.h>
+
 #include "core/ops/edge_collapse.h"
+#include "core/ops/tet_scan.h"
 #include "core/ops/touch_clock.h"
 #include "core/quality/tet_quality.h"
 
@@ -55,16 +58,16 @@ bool is_short(const TetMesh& mesh, int a, int b, const EdgeSizing& min_length, d
 }
 
 std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_length) {
-  std::vector<ShortEdge> out;
-  for (int t = 0; t < mesh.tet_slots(); ++t) {
-    if (!mesh.alive(t)) continue;
+  std::vector<ShortEdge> out = scan_live_tets<ShortEdge>(mesh, [&](int t, std::vector<ShortEdge>& found) {
     const Tet& v = mesh.tets[t];
     for (const auto& e : kTetEdge) {
       double sq;
-      if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq)) out.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
+      if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq)) found.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
     }
-  }
-  std::sort(out.begin(), out.end());
+  });
+  // Copies of one edge (one per tet around it) are equal in every field, so any sort orders the
+  // distinct ones alike.
+  tbb::parallel_sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end(), [](const ShortEdge& x, const ShortEdge& y) { return x.edge == y.edge; }),
             out.end());
   return out;
