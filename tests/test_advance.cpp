@@ -657,3 +657,42 @@ TEST_CASE("a boundary face whose middle the floored split leaves away from T rea
   REQUIRE(m.check_invariants().ok);
   CHECK(mesh_quality(m).scaled_jacobian.min >= 0.4);
 }
+
+TEST_CASE("the corners of a face away from T that are off T, but nearer than the pull reaches, go onto it before the face is split", "[advance]") {
+  BallForReachTarget ball;
+  TetMesh& m = ball.m;
+  // T is raised 8% over boundary face 0 and the vertices around it: its corners sit 0.08 from T,
+  // inside the pull's min_distance (so the pull leaves them), and its middle beyond face_distance.
+  const std::array<int, 3> face = m.face_vertices(m.boundary_faces()[0].tet, m.boundary_faces()[0].local);
+  const Vec3 middle = (m.positions[face[0]] + m.positions[face[1]] + m.positions[face[2]]) / 3.0;
+  BumpedSphereTarget bump;
+  bump.peak = middle.normalized();
+  bump.height = 1.08;
+  double widest = 0;
+  for (int u : face) widest = std::max(widest, std::acos(m.positions[u].normalized().dot(bump.peak)));
+  bump.radius_rad = widest + 0.05;
+  ReachTargetOptions o;
+  o.pull.min_distance = 0.1;
+  o.pull.min_scaled_jacobian = 0.3;
+  o.rounds = 0;  // no floored pulls or splits: the second tries alone
+  o.face_distance = 0.1;
+  o.relax_face_distance = 0.3;
+  o.relax_stragglers = true;
+  for (int u : face) REQUIRE(bump.closest(m.positions[u]).distance == Approx(0.08));
+  REQUIRE(bump.closest(middle).distance > o.face_distance);
+  // Without the corner pulls nothing brings them nearer.
+  const TetMesh without = ball.reached_copy(bump, o);
+  for (int u : face) REQUIRE(bump.closest(without.positions[u]).distance == Approx(0.08));
+
+  o.corner_distance = 0.02;
+  const ReachTargetStats s = reach_target(m, ball.guard, bump, ball.no_smoothing, o);
+  CHECK(s.relaxed_pulls > 0);
+  int pulled = 0;
+  for (int u : face) pulled += bump.closest(m.positions[u]).distance <= 0.04;
+  CHECK(pulled == 3);
+  CHECK(faces_away(without, bump, o.face_distance) > 0);
+  CHECK(faces_away(m, bump, o.face_distance) == 0);
+  CHECK(all_positive(m));
+  REQUIRE(m.check_invariants().ok);
+  CHECK(mesh_quality(m).scaled_jacobian.min >= 0.3);
+}

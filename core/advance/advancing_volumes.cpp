@@ -251,6 +251,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     reach.face_distance = o.split_far_faces ? chord_distance : 0;
     reach.relax_stragglers = o.relax_stragglers;
     reach.relax_face_distance = chord_distance;
+    reach.corner_distance = o.inactive_threshold;
     const ReachTargetStats s = reach_target(mesh, guard, in.queries.closest, in.smoother, reach);
     result.frozen_pulls += s.pulls;
     result.far_face_splits += s.face_splits;

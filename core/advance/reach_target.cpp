@@ -176,6 +176,37 @@ long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPoi
   return kept;
 }
 
+// The corners of the faces still away from T that are off T themselves (farther than corner_distance
+// times their local length scale, but too near for the pull, which leaves alone what is within its min_distance) are pulled onto T
+// by pull_and_relax, floors against the tets' shapes before, each kept if it ends at no more than
+// half its distance; otherwise the mesh is put back. The split below cannot bring a face's middle
+// onto T while its corners are off it (femur, l = 2%: its one face away from T, 0.36 l, had corners
+// 0.16 and 0.21 l from T).
+long long pull_corners_of_far_faces(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
+                                    const ReachTargetOptions& o) {
+  const EdgeSizing local(1.0, mesh);  // still valid after a put-back (AttributeStore's assignment)
+  const WorstTetRelaxation relaxation = relaxation_for(o);
+  const BoundaryIndex& boundary = guard.boundary();
+  std::set<int> corners;
+  for (int f = 0; f < boundary.num_faces(); ++f) {
+    const Tri& t = boundary.face(f);
+    const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    if (closest.closest(centroid).distance <= o.face_distance) continue;
+    for (int u : t)
+      if (closest.closest(mesh.positions[u]).distance > o.corner_distance * local.at_vertex(u)) corners.insert(u);
+  }
+  long long kept = 0;
+  for (int v : corners) {  // ids hold: pulls and put-backs move vertices, never renumber them
+    const ClosestPoint c = closest.closest(mesh.positions[v]);
+    if (c.distance <= o.corner_distance * local.at_vertex(v)) continue;  // an earlier pull's relaxation brought it there
+    const TetMesh snapshot = mesh;
+    if (pull_and_relax(mesh, guard, closest, v, c.point, 0.5 * c.distance, relaxation, false)) { ++kept; continue; }
+    mesh = snapshot;
+    guard.rebuild();
+  }
+  return kept;
+}
+
 // A face still away from T after the rounds, whose edge's split onto T failed the floors (T curves
 // tighter than l under it: the new vertex flattens the tets below), gets a second try like a
 // straggler: its longest edge is split at the midpoint and the new vertex goes onto T by
@@ -224,6 +255,8 @@ ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPoin
     smooth_keeping_floor(mesh, guard, smoother, o.pull);
   }
   if (o.relax_stragglers) stats.relaxed_pulls = pull_with_relaxation(mesh, guard, closest, o);
+  if (o.relax_stragglers && o.face_distance > 0 && o.corner_distance > 0)
+    stats.relaxed_pulls += pull_corners_of_far_faces(mesh, guard, closest, o);
   // The halves of a split face may still be away from T: split again while splits are kept.
   for (int round = 0; round < o.rounds && o.relax_stragglers && o.face_distance > 0; ++round) {
     const long long kept = split_with_relaxation(mesh, guard, closest, o);
