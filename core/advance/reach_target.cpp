@@ -12,6 +12,18 @@
 namespace advol {
 namespace {
 
+// The boundary faces whose centroid is farther than `distance` from T, in index order.
+std::vector<int> faces_away(const TetMesh& mesh, const BoundaryIndex& boundary, const ClosestPointQuery& closest,
+                            double distance) {
+  std::vector<int> away;
+  for (int f = 0; f < boundary.num_faces(); ++f) {
+    const Tri& t = boundary.face(f);
+    const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    if (closest.closest(centroid).distance > distance) away.push_back(f);
+  }
+  return away;
+}
+
 // The longest edge of every boundary face whose centroid is farther than `distance` from T; with
 // corner_reach > 0, only of those whose corners are all within corner_reach (times the local size)
 // of T.
@@ -20,10 +32,8 @@ std::set<std::pair<int, int>> edges_of_far_faces(const TetMesh& mesh, const Boun
                                                  double corner_reach = 0) {
   const EdgeSizing local(1.0, mesh);
   std::set<std::pair<int, int>> edges;
-  for (int f = 0; f < boundary.num_faces(); ++f) {
+  for (int f : faces_away(mesh, boundary, closest, distance)) {
     const Tri& t = boundary.face(f);
-    const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
-    if (closest.closest(centroid).distance <= distance) continue;
     if (corner_reach > 0 && std::any_of(t.begin(), t.end(), [&](int u) {
           return closest.closest(mesh.positions[u]).distance > corner_reach * local.at_vertex(u);
         }))
@@ -177,28 +187,25 @@ long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPoi
 }
 
 // The corners of the faces still away from T that are off T themselves (farther than corner_distance
-// times their local length scale, but too near for the pull, which leaves alone what is within its min_distance) are pulled onto T
-// by pull_and_relax, floors against the tets' shapes before, each kept if it ends at no more than
-// half its distance; otherwise the mesh is put back. The split below cannot bring a face's middle
-// onto T while its corners are off it (femur, l = 2%: its one face away from T, 0.36 l, had corners
-// 0.16 and 0.21 l from T).
+// times their local length scale, but too near for the pull, which leaves alone what is within its
+// min_distance) are pulled onto T by pull_and_relax, floors against the tets' shapes before, each
+// kept if it ends at no more than half its distance; otherwise the mesh is put back. The split below
+// cannot bring a face's middle onto T while its corners are off it (femur, l = 2%: its one face away
+// from T, 0.36 l, had corners 0.16 and 0.21 l from T).
 long long pull_corners_of_far_faces(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                     const ReachTargetOptions& o) {
   const EdgeSizing local(1.0, mesh);  // still valid after a put-back (AttributeStore's assignment)
   const WorstTetRelaxation relaxation = relaxation_for(o);
   const BoundaryIndex& boundary = guard.boundary();
   std::set<int> corners;
-  for (int f = 0; f < boundary.num_faces(); ++f) {
-    const Tri& t = boundary.face(f);
-    const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
-    if (closest.closest(centroid).distance <= o.face_distance) continue;
-    for (int u : t)
+  for (int f : faces_away(mesh, boundary, closest, o.face_distance))
+    for (int u : boundary.face(f))
       if (closest.closest(mesh.positions[u]).distance > o.corner_distance * local.at_vertex(u)) corners.insert(u);
-  }
   long long kept = 0;
   for (int v : corners) {  // ids hold: pulls and put-backs move vertices, never renumber them
     const ClosestPoint c = closest.closest(mesh.positions[v]);
-    if (c.distance <= o.corner_distance * local.at_vertex(v)) continue;  // an earlier pull's relaxation brought it there
+    // An earlier pull's relaxation may have brought it there.
+    if (c.distance <= o.corner_distance * local.at_vertex(v)) continue;
     const TetMesh snapshot = mesh;
     if (pull_and_relax(mesh, guard, closest, v, c.point, 0.5 * c.distance, relaxation, false)) { ++kept; continue; }
     mesh = snapshot;

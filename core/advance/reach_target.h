@@ -9,7 +9,8 @@
 // point of T under the pull's quality floor (core/advance/boundary_projection.h); then, if asked,
 // every boundary face whose centroid is farther than face_distance from T has its longest edge split
 // at the point of T closest to its midpoint, where the new tets keep the floor; then a smoother pass
-// that may not push a tet under the floor. Rounds stop when nothing moved. Runs after the last
+// that may not push a tet under the floor. Rounds stop when nothing moved. Then, if asked, second
+// tries with the tets around relaxed (ReachTargetOptions::relax_stragglers). Runs after the last
 // refinement: refining after a pull split the edges it stretched into flat tets that no later round
 // removed (fandisk, l = 2%: min SJ 0.21 -> 0.12).
 #include "core/advance/boundary_projection.h"

@@ -62,7 +62,8 @@ std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_le
     const Tet& v = mesh.tets[t];
     for (const auto& e : kTetEdge) {
       double sq;
-      if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq)) found.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
+      if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq))
+        found.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
     }
   });
   // Copies of one edge (one per tet around it) are equal in every field, so any sort orders the

@@ -58,7 +58,8 @@ std::pair<double, double> finite_min_and_mean(const std::vector<double>& values)
   finite.reserve(values.size());
   for (double v : values) if (std::isfinite(v)) finite.push_back(v);
   if (finite.empty()) return {0.0, 0.0};
-  return {*std::min_element(finite.begin(), finite.end()), deterministic_sum(finite) / static_cast<double>(finite.size())};
+  const double mean = deterministic_sum(finite) / static_cast<double>(finite.size());
+  return {*std::min_element(finite.begin(), finite.end()), mean};
 }
 
 }  // namespace
