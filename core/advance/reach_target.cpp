@@ -159,6 +159,16 @@ bool pull_and_relax(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& cl
   return true;
 }
 
+// pull_and_relax with floors against the tets' shapes before; the mesh is put back if it fails.
+bool pull_or_put_back(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, int v, const Vec3& target,
+                      double reach, const WorstTetRelaxation& relaxation) {
+  const TetMesh snapshot = mesh;
+  if (pull_and_relax(mesh, guard, closest, v, target, reach, relaxation, false)) return true;
+  mesh = snapshot;
+  guard.rebuild();
+  return false;
+}
+
 WorstTetRelaxation relaxation_for(const ReachTargetOptions& o) {
   WorstTetRelaxation relaxation;
   relaxation.floors = o.pull;
@@ -178,10 +188,7 @@ long long pull_with_relaxation(TetMesh& mesh, MoveGuard& guard, const ClosestPoi
     const ClosestPoint c = closest.closest(mesh.positions[v]);
     const double reach = o.pull.min_distance * local.at_vertex(v);
     if (c.distance <= reach || c.distance > o.pull.max_distance * local.at_vertex(v)) continue;
-    const TetMesh snapshot = mesh;
-    if (pull_and_relax(mesh, guard, closest, v, c.point, reach, relaxation, false)) { ++kept; continue; }
-    mesh = snapshot;
-    guard.rebuild();
+    kept += pull_or_put_back(mesh, guard, closest, v, c.point, reach, relaxation);
   }
   return kept;
 }
@@ -206,10 +213,7 @@ long long pull_corners_of_far_faces(TetMesh& mesh, MoveGuard& guard, const Close
     const ClosestPoint c = closest.closest(mesh.positions[v]);
     // An earlier pull's relaxation may have brought it there.
     if (c.distance <= o.corner_distance * local.at_vertex(v)) continue;
-    const TetMesh snapshot = mesh;
-    if (pull_and_relax(mesh, guard, closest, v, c.point, 0.5 * c.distance, relaxation, false)) { ++kept; continue; }
-    mesh = snapshot;
-    guard.rebuild();
+    kept += pull_or_put_back(mesh, guard, closest, v, c.point, 0.5 * c.distance, relaxation);
   }
   return kept;
 }

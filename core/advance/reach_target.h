@@ -34,8 +34,8 @@ struct ReachTargetOptions {
   bool relax_stragglers = false;
   double relax_face_distance = 0;
   // Before those splits, with relax_stragglers: the corners of faces away from T that are farther
-  // than this (times the vertex's local length scale; 0: none) from T themselves, though nearer than pull's min_distance, get the
-  // same second try (pull_corners_of_far_faces in reach_target.cpp).
+  // than this (times the vertex's local length scale; 0: none) from T themselves, though nearer than
+  // pull's min_distance, get the same second try (pull_corners_of_far_faces in reach_target.cpp).
   double corner_distance = 0;
 };
 
