@@ -280,11 +280,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     const BoundaryIndex& boundary = guard.boundary();
     for (int v : boundary.boundary_vertices())
       if (in.queries.closest.closest(mesh.positions[v]).distance > projection_reach) ++result.left_away_from_target;
-    for (int f = 0; f < boundary.num_faces(); ++f) {
-      const Tri& tri = boundary.face(f);
-      const Vec3 centroid = (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;
-      if (in.queries.closest.closest(centroid).distance > chord_distance) ++result.faces_away_from_target;
-    }
+    result.faces_away_from_target = static_cast<int>(faces_away(mesh, boundary, in.queries.closest, chord_distance).size());
     if (result.left_away_from_target > 0 || result.faces_away_from_target > 0) {
       result.converged = false;
       result.stop_reason = "stalled: " + std::to_string(result.left_away_from_target) +

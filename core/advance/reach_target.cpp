@@ -10,9 +10,7 @@
 #include "core/ops/edge_split.h"
 
 namespace advol {
-namespace {
 
-// The boundary faces whose centroid is farther than `distance` from T, in index order.
 std::vector<int> faces_away(const TetMesh& mesh, const BoundaryIndex& boundary, const ClosestPointQuery& closest,
                             double distance) {
   std::vector<int> away;
@@ -23,6 +21,8 @@ std::vector<int> faces_away(const TetMesh& mesh, const BoundaryIndex& boundary, 
   }
   return away;
 }
+
+namespace {
 
 // The longest edge of every boundary face whose centroid is farther than `distance` from T; with
 // corner_reach > 0, only of those whose corners are all within corner_reach (times the local size)

@@ -46,6 +46,11 @@ struct ReachTargetStats {
   long long relaxed_splits = 0;  // far faces' edges split onto T by the second try
 };
 
+// The boundary faces whose centroid is farther than `distance` from T, in index order (the far-face
+// test of the splits below and of the loop's end, which reports such faces as a stall).
+std::vector<int> faces_away(const TetMesh& mesh, const BoundaryIndex& boundary, const ClosestPointQuery& closest,
+                            double distance);
+
 ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest, Smoother& smoother,
                               const ReachTargetOptions& options);
 
