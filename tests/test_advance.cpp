@@ -7,6 +7,7 @@
 #include "core/advance/final_peel.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
+#include "core/advance/straggler_collapse.h"
 #include "core/advance/worst_tet_relaxation.h"
 #include "core/ops/edge_sizing.h"
 #include "core/quality/mesh_quality.h"
@@ -544,6 +545,53 @@ struct BallForReachTarget {
     return copy;
   }
 };
+
+TEST_CASE("a boundary vertex left short of T merges into a neighbour on T where the new tets keep the floors", "[advance]") {
+  BallForReachTarget ball;
+  TetMesh& m = ball.m;
+  MoveGuard& guard = ball.guard;
+  const UnitSphereTarget unit_sphere;
+  const int v = guard.boundary().boundary_vertices().front();
+  REQUIRE(guard.move(v, 0.8 * m.positions[v], TargetCheck::kNone) == MoveOutcome::kAccepted);
+  const std::vector<double> chords_before = face_centroid_distances(m, unit_sphere);
+  const double worst_chord = *std::max_element(chords_before.begin(), chords_before.end());
+  StragglerCollapse o;
+  o.reach = 0.1;  // v is 0.2 from T, every other vertex on it
+  o.relaxation.max_face_distance = 0.3;
+  o.relaxation.floors.min_scaled_jacobian = 0.05;
+  const int tets_before = m.num_live_tets();
+
+  SECTION("merged, leaving every boundary vertex on T and every tet above the floor") {
+    const StragglerCollapseStats s = collapse_stragglers(m, guard, unit_sphere, o);
+    CHECK(s.stragglers == 1);
+    CHECK(s.collapsed == 1);
+    CHECK(m.vertex_tet[v] == kNoTet);
+    CHECK(m.num_live_tets() < tets_before);
+    m.compact();
+    REQUIRE(m.check_invariants().ok);
+    CHECK(all_positive(m));
+    CHECK(mesh_quality(m).scaled_jacobian.min >= o.relaxation.floors.min_scaled_jacobian);
+    for (int u = 0; u < m.num_vertices(); ++u)
+      if (m.is_boundary_vertex(u)) CHECK(unit_sphere.closest(m.positions[u]).distance < 1e-9);
+    const std::vector<double> chords = face_centroid_distances(m, unit_sphere);
+    CHECK(*std::max_element(chords.begin(), chords.end()) <= o.relaxation.max_face_distance);
+  }
+  SECTION("never leaves a tet around it worse than the worst one there was when the floors are out of reach") {
+    const double worst_before = mesh_quality(m).scaled_jacobian.min;
+    o.relaxation.floors.min_scaled_jacobian = 0.99;  // no tet reaches it
+    collapse_stragglers(m, guard, unit_sphere, o);
+    m.compact();
+    REQUIRE(m.check_invariants().ok);
+    CHECK(mesh_quality(m).scaled_jacobian.min >= worst_before);
+  }
+  SECTION("left alone where the merged faces would stray from T") {
+    o.relaxation.max_face_distance = 0.5 * worst_chord;  // tighter than the ball's own chords
+    const StragglerCollapseStats s = collapse_stragglers(m, guard, unit_sphere, o);
+    CHECK(s.collapsed == 0);
+    CHECK(s.refused_distance == 1);
+    CHECK(m.num_live_tets() == tets_before);
+  }
+}
 
 TEST_CASE("a vertex the floored pull leaves short of T reaches it when the tets around it are relaxed", "[advance]") {
   BallForReachTarget ball;

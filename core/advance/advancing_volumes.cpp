@@ -272,6 +272,16 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.worst_tet_relaxation = relax_worst_tets(mesh, guard, in.queries.closest, relax);
     record_stage(result, "relaxation");
   }
+  if (o.collapse_stragglers && result.converged) {
+    guard.rebuild();
+    StragglerCollapse stragglers;
+    stragglers.reach = projection_reach;
+    stragglers.relaxation.floors = frozen;
+    stragglers.relaxation.max_face_distance = chord_distance;
+    result.straggler_collapses = collapse_stragglers(mesh, guard, in.queries.closest, stragglers);
+    mesh.compact();
+    record_stage(result, "stragglers");
+  }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex
   // is then on T but the faces capping the mouth are not. Either way, say so.

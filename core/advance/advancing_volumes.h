@@ -12,6 +12,7 @@
 #include "core/advance/ear_closing.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
+#include "core/advance/straggler_collapse.h"
 #include "core/advance/worst_tet_relaxation.h"
 #include "core/interfaces/mesh_strategies.h"
 #include "core/interfaces/target_queries.h"
@@ -86,6 +87,10 @@ struct AdvanceOptions {
   // Very last: the vertices of tets under the frozen pull's floors are moved where the worst tet of
   // their star is best (core/advance/worst_tet_relaxation.h). Off in the thesis.
   bool relax_worst_tets = false;
+  // After that: boundary vertices still farther than the projection reach from T are merged into a
+  // neighbour on T where the new tets keep the frozen pull's floors (core/advance/straggler_collapse.h).
+  // Off in the thesis.
+  bool collapse_stragglers = false;
   // With the frozen pull: vertices it left away from T get a second try, pulled with the guard
   // alone and the tets around them relaxed, kept only if those keep the floors; so do faces whose
   // middle it left away from T (with split_far_faces), split at the midpoint (reach_target.h).
@@ -125,7 +130,7 @@ class IterationObserver {
 // The worst tet after one step of the run's end, so that a loss of quality can be traced to the step
 // that made it (each is one parallel pass over the tets).
 struct StageQuality {
-  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation"
+  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation", "stragglers"
   double min_scaled_jacobian = 0, min_dihedral_deg = 0;
 };
 
@@ -143,6 +148,7 @@ struct AdvanceResult {
   long long far_face_splits = 0;
   long long final_peels = 0;
   WorstTetRelaxationStats worst_tet_relaxation;
+  StragglerCollapseStats straggler_collapses;
   long long relaxed_pulls = 0;
   long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
   long long ears_closed = 0;             // summed over the iterations

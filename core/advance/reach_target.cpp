@@ -130,15 +130,6 @@ void smooth_keeping_floor(TetMesh& mesh, MoveGuard& guard, Smoother& smoother, c
   guard.rebuild();
 }
 
-// Every tet that shares a vertex with one of `tets`.
-std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets) {
-  std::set<int> out;
-  for (int t : tets)
-    for (int u : mesh.tets[t])
-      for (int s : mesh.vertex_star(u)) out.insert(s);
-  return {out.begin(), out.end()};
-}
-
 // The step both second tries share: v goes to `target` as far as the guard alone allows, then the
 // tets around it (those touching its star) are relaxed (core/advance/worst_tet_relaxation.h). True if
 // v ends within `reach` of T and every tet the relaxed vertices touch keeps the floor rule, against

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <vector>
 
 #include "core/advance/fronts.h"
@@ -122,6 +123,14 @@ WorstTetRelaxationStats relax_worst_tets_among(TetMesh& mesh, MoveGuard& guard, 
   }
   stats.tets_under_floors_after = static_cast<long long>(bad.size());
   return stats;
+}
+
+std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets) {
+  std::set<int> out;
+  for (int t : tets)
+    for (int u : mesh.tets[t])
+      for (int s : mesh.vertex_star(u)) out.insert(s);
+  return {out.begin(), out.end()};
 }
 
 WorstTetRelaxationStats relax_worst_tets(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,

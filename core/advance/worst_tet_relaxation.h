@@ -38,5 +38,8 @@ WorstTetRelaxationStats relax_worst_tets(TetMesh& mesh, MoveGuard& guard, const 
 // The same, over the given tets only (their vertices still move within their whole stars).
 WorstTetRelaxationStats relax_worst_tets_among(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                                const std::vector<int>& tets, const WorstTetRelaxation& options);
+// Every tet that shares a vertex with one of `tets`, in slot order: the neighbourhood a relaxation of
+// those tets' vertices changes.
+std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets);
 
 }  // namespace advol
