@@ -2,6 +2,8 @@
 // the volume and boundary unchanged.
 #include <catch2/catch.hpp>
 
+#include "core/ops/flips.h"
+#include "core/ops/local_topology.h"
 #include "core/ops/quality_flips.h"
 #include "core/ops/touch_clock.h"
 #include "core/quality/mesh_quality.h"
@@ -25,7 +27,67 @@ TetMesh three_around_edge(double h) {
   return m;
 }
 
+// Five tets around the edge a-b (a above, b below a regular pentagon of radius 1), height h.
+TetMesh five_around_edge(double h) {
+  TetMesh m;
+  m.add_vertex(Vec3(0, 0, h));
+  m.add_vertex(Vec3(0, 0, -h));
+  for (int k = 0; k < 5; ++k) m.add_vertex(Vec3(std::cos(2 * M_PI * k / 5), std::sin(2 * M_PI * k / 5), 0));
+  for (int k = 0; k < 5; ++k) test::add_positive_tet(m, {0, 1, 2 + k, 2 + (k + 1) % 5});
+  m.rebuild_adjacency();
+  return m;
+}
+
 }  // namespace
+
+TEST_CASE("edge removal replaces the five tets around an edge by the six of a triangulation of its link", "[ops][flips]") {
+  TetMesh m = five_around_edge(2.0);
+  const double volume = m.total_volume();
+  const size_t boundary_faces = m.boundary_faces().size();
+  const std::vector<std::array<int, 3>> fan = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+  const OpResult r = flip_edge_removal(m, 0, 1, fan);
+  REQUIRE(r.applied);
+  CHECK(r.new_tets.size() == 6);
+  CHECK(m.num_live_tets() == 6);
+  CHECK_FALSE(edge_exists(m, 0, 1));
+  REQUIRE(m.check_invariants().ok);
+  CHECK(m.total_volume() == Approx(volume));
+  CHECK(m.boundary_faces().size() == boundary_faces);
+
+  SECTION("and refuses what is not a triangulation of the link, leaving the mesh alone") {
+    TetMesh fresh = five_around_edge(2.0);
+    const std::vector<Tet> tets = fresh.tets;
+    CHECK_FALSE(flip_edge_removal(fresh, 0, 1, {{0, 1, 2}, {0, 2, 3}}));              // too few
+    CHECK_FALSE(flip_edge_removal(fresh, 0, 1, {{0, 1, 2}, {0, 2, 3}, {0, 2, 4}}));   // overlapping
+    CHECK_FALSE(flip_edge_removal(fresh, 0, 1, {{0, 1, 2}, {0, 2, 3}, {1, 3, 4}}));   // crossing diagonals
+    CHECK_FALSE(flip_edge_removal(fresh, 0, 2, fan));                                 // a boundary edge
+    CHECK(fresh.tets == tets);
+  }
+}
+
+TEST_CASE("quality flips remove an edge with five tets where the new tets are better, and only there", "[ops][flips]") {
+  QualityFlipOptions o;
+  o.threshold = 1.0;
+  o.edge_removal = true;
+  // Long axis: the five tets are needles (min mean ratio about 0.5), the six of a fan are better.
+  TetMesh m = five_around_edge(2.0);
+  const double before = min_mean_ratio(m), volume = m.total_volume();
+  const QualityFlipStats s = improve_by_flips(m, o);
+  CHECK(s.edge_removals == 1);
+  CHECK(min_mean_ratio(m) > before);
+  REQUIRE(m.check_invariants().ok);
+  CHECK(m.total_volume() == Approx(volume));
+
+  // Short axis: the five tets are near regular and any triangulation of the link is flatter.
+  TetMesh good = five_around_edge(0.5);
+  const double good_before = min_mean_ratio(good);
+  CHECK(improve_by_flips(good, o).edge_removals == 0);
+  CHECK(min_mean_ratio(good) == good_before);
+  // Without edge_removal the long-axis ring stays as it is (no 3-2 or 4-4 applies to it).
+  TetMesh off = five_around_edge(2.0);
+  o.edge_removal = false;
+  CHECK(improve_by_flips(off, o).total() == 0);
+}
 
 TEST_CASE("quality flips replace three needles around a long edge by two good tets", "[ops][flips]") {
   TetMesh m = three_around_edge(1.0);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "core/geometry/predicates.h"
 #include "core/ops/local_topology.h"
@@ -81,6 +83,46 @@ OpResult flip_44(TetMesh& mesh, int a, int b, int c, int d) {
   const std::vector<Tet> fresh = {{c, d, e, a}, {c, d, a, f}, {c, d, f, b}, {c, d, b, e}};
   if (!all_positive(mesh, fresh)) return OpResult::refused(OpRefusal::kWouldInvert);
   if (edge_exists(mesh, c, d)) return OpResult::refused(OpRefusal::kWouldDuplicate);
+  return apply(mesh, er.tets, fresh);
+}
+
+OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::array<int, 3>>& triangles) {
+  if (!all_valid(mesh, {a, b}) || a == b) return OpResult::refused(OpRefusal::kBadInput);
+  const EdgeRing er = edge_ring(mesh, a, b);
+  if (!er.ok) {
+    return OpResult::refused(mesh.edge_shell(a, b).empty() ? OpRefusal::kNoSuchElement
+                                                           : OpRefusal::kWrongConfiguration);
+  }
+  const int n = static_cast<int>(er.ring.size());
+  if (!er.closed || n < 3 || static_cast<int>(triangles.size()) != n - 2)
+    return OpResult::refused(OpRefusal::kWrongConfiguration);
+  // A triangulation of the polygon uses each side once and each diagonal twice (n - 3 of them).
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : triangles) {
+    if (!(0 <= t[0] && t[0] < t[1] && t[1] < t[2] && t[2] < n)) return OpResult::refused(OpRefusal::kBadInput);
+    for (const auto& [i, j] : {std::pair{t[0], t[1]}, std::pair{t[1], t[2]}, std::pair{t[0], t[2]}}) ++uses[{i, j}];
+  }
+  int diagonals = 0;
+  for (const auto& [edge, count] : uses) {
+    const bool side = edge.second - edge.first == 1 || (edge.first == 0 && edge.second == n - 1);
+    if (count != (side ? 1 : 2)) return OpResult::refused(OpRefusal::kBadInput);
+    diagonals += !side;
+  }
+  if (diagonals != n - 3 || static_cast<int>(uses.size()) != n + diagonals) return OpResult::refused(OpRefusal::kBadInput);
+  std::vector<Tet> fresh;
+  fresh.reserve(2 * triangles.size());
+  for (const auto& t : triangles) {
+    const int i = er.ring[t[0]], j = er.ring[t[1]], k = er.ring[t[2]];
+    fresh.push_back({a, i, j, k});
+    fresh.push_back({b, i, k, j});
+  }
+  if (!all_positive(mesh, fresh)) return OpResult::refused(OpRefusal::kWouldInvert);
+  for (const auto& [edge, count] : uses) {
+    const bool side = edge.second - edge.first == 1 || (edge.first == 0 && edge.second == n - 1);
+    if (!side && edge_exists(mesh, er.ring[edge.first], er.ring[edge.second]))
+      return OpResult::refused(OpRefusal::kWouldDuplicate);
+  }
+  if (n == 3 && face_exists(mesh, er.ring[0], er.ring[1], er.ring[2])) return OpResult::refused(OpRefusal::kWouldDuplicate);
   return apply(mesh, er.tets, fresh);
 }
 

@@ -6,6 +6,9 @@
 //
 // Per-tet attributes: every new tet copies the values of the first old tet (the tet t of flip_23,
 // the first tet around the edge for the others). Exact when the old tets agree, e.g. region labels.
+#include <array>
+#include <vector>
+
 #include "core/mesh/tet_mesh.h"
 #include "core/ops/op_result.h"
 
@@ -21,6 +24,14 @@ OpResult flip_32(TetMesh& mesh, int a, int b);
 // 4-4: interior edge ab with exactly four tets whose link is a 4-cycle with c and d opposite each
 // other; replaced by the four tets around edge cd. The caller picks the diagonal (c, d).
 OpResult flip_44(TetMesh& mesh, int a, int b, int c, int d);
+
+// Edge removal (n to 2n - 4, Shewchuk's generalisation of 3-2): interior edge ab with a closed ring
+// of n tets is removed and the ring's link polygon r0 .. r(n-1) (edge_ring order) is triangulated by
+// the n - 2 triangles given as ring indices i < j < k; each triangle (ri, rj, rk) becomes the tets
+// (a, ri, rj, rk) and (b, ri, rk, rj). Refused unless the triangles triangulate the polygon (n - 2 of
+// them, every diagonal shared by two, every ring side used once), every new tet is positive and no
+// diagonal already is an edge of the mesh. n = 3 is flip_32, n = 4 with one diagonal flip_44.
+OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::array<int, 3>>& triangles);
 
 // 2-2: boundary edge ab with exactly two tets whose boundary faces are abc and abd (c, d in either
 // order); replaced by boundary edge cd. The two faces must be coplanar, or the boundary's shape

@@ -1,7 +1,10 @@
 #include "core/ops/quality_flips.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "core/ops/flips.h"
 #include "core/ops/local_topology.h"
@@ -11,6 +14,10 @@
 
 namespace advol {
 namespace {
+
+// Edge removal looks at rings of up to this many tets: larger rings are rare in a graded mesh, and
+// the programme's cost grows with the cube of the ring.
+constexpr int kMaxRemovalRing = 7;
 
 // Mean ratio without its sign: candidates are scored before the flip checks orientation exactly.
 double shape(const TetMesh& m, int a, int b, int c, int d) {
@@ -33,6 +40,45 @@ double min_shape(const TetMesh& m, const std::vector<int>& tets) {
   return q;
 }
 
+// The triangulation of edge ab's link polygon (ring, edge_ring order) whose tets' worst signed mean
+// ratio is best, by Klincsek's dynamic programme over sub-polygons r_i .. r_j: O(n^3) for a ring of n.
+struct RingTriangulation {
+  double worst = -std::numeric_limits<double>::infinity();
+  std::vector<std::array<int, 3>> triangles;  // ring indices, each i < k < j
+};
+
+RingTriangulation best_ring_triangulation(const TetMesh& m, int a, int b, const std::vector<int>& ring) {
+  const int n = static_cast<int>(ring.size());
+  const double kOpen = std::numeric_limits<double>::infinity();  // a polygon side: no tet yet
+  std::vector<std::vector<double>> best(n, std::vector<double>(n, kOpen));
+  std::vector<std::vector<int>> apex(n, std::vector<int>(n, -1));
+  for (int span = 2; span < n; ++span)
+    for (int i = 0; i + span < n; ++i) {
+      const int j = i + span;
+      best[i][j] = -kOpen;
+      for (int k = i + 1; k < j; ++k) {
+        // Triangle (r_i, r_k, r_j) in ring order: tets (a, r_i, r_k, r_j) and (b, r_i, r_j, r_k).
+        const Vec3 &pi = m.positions[ring[i]], &pk = m.positions[ring[k]], &pj = m.positions[ring[j]];
+        const double here = std::min(tet_mean_ratio(m.positions[a], pi, pk, pj), tet_mean_ratio(m.positions[b], pi, pj, pk));
+        const double q = std::min({best[i][k], best[k][j], here});
+        if (q > best[i][j]) { best[i][j] = q; apex[i][j] = k; }
+      }
+    }
+  RingTriangulation out;
+  out.worst = best[0][n - 1];
+  std::vector<std::pair<int, int>> todo = {{0, n - 1}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 2) continue;
+    const int k = apex[i][j];
+    out.triangles.push_back({i, k, j});
+    todo.push_back({i, k});
+    todo.push_back({k, j});
+  }
+  return out;
+}
+
 struct FlipTry {
   OpResult applied;        // the flip made, if any
   bool refused = false;    // a flip with enough gain was refused: its duplicate checks look beyond t's stars
@@ -50,8 +96,9 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
   const Tet v = m.tets[t];
   for (const auto& e : kTetEdge) {
     const int a = v[e[0]], b = v[e[1]];
-    const int around = tets_around_edge(m, t, a, b, 4);  // only 3- and 4-tet closed rings flip here
-    if (around != 3 && around != 4) continue;
+    const int largest = o.edge_removal ? kMaxRemovalRing : 4;  // only closed rings of 3 to `largest` tets flip here
+    const int around = tets_around_edge(m, t, a, b, largest);
+    if (around < 3 || around > largest) continue;
     const EdgeRing r = edge_ring(m, a, b);
     if (!r.ok || !r.closed) continue;
     const double before = min_shape(m, r.tets);
@@ -64,6 +111,12 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
         const int c = r.ring[k], d = r.ring[k + 2], p = r.ring[k + 1], q = r.ring[(k + 3) % 4];
         const double after = std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)});
         if (after > before + o.min_gain && took(flip_44(m, a, b, c, d))) { ++s.flips_44; return out; }
+      }
+    } else if (o.edge_removal) {
+      const RingTriangulation best = best_ring_triangulation(m, a, b, r.ring);
+      if (best.worst > before + o.min_gain && took(flip_edge_removal(m, a, b, best.triangles))) {
+        ++s.edge_removals;
+        return out;
       }
     }
   }

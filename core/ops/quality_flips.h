@@ -1,8 +1,9 @@
 #pragma once
 // Quality-driven flips: around every tet whose mean ratio is below a threshold, try the 3-2 flip of
-// each of its edges that has three tets, the 4-4 flips (both diagonals) of edges with four, and the
-// 2-3 flip of each interior face; apply the first whose new tets have a better minimum mean ratio than
-// the tets they replace. Boundary faces are never touched, so M's boundary keeps its shape.
+// each of its edges that has three tets, the 4-4 flips (both diagonals) of edges with four, with
+// edge_removal the removal of edges with 5 to 7 (their link polygon triangulated for the best worst
+// tet, flip_edge_removal in core/ops/flips.h), and the 2-3 flip of each interior face; apply the
+// first whose new tets have a better minimum mean ratio than the tets they replace. Boundary faces are never touched, so M's boundary keeps its shape.
 // Deterministic: tets in slot order, edges and faces in local order.
 #include "core/mesh/tet_mesh.h"
 
@@ -12,11 +13,12 @@ struct QualityFlipOptions {
   double threshold = 0.3;   // tets with mean ratio below this are worked on
   int max_passes = 3;       // a pass that flips nothing ends the loop early
   double min_gain = 1e-3;   // required improvement of the minimum mean ratio
+  bool edge_removal = false;  // also remove edges with 5 to 7 tets
 };
 
 struct QualityFlipStats {
-  long long passes = 0, flips_32 = 0, flips_23 = 0, flips_44 = 0;
-  long long total() const { return flips_32 + flips_23 + flips_44; }
+  long long passes = 0, flips_32 = 0, flips_23 = 0, flips_44 = 0, edge_removals = 0;
+  long long total() const { return flips_32 + flips_23 + flips_44 + edge_removals; }
 };
 
 QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& options = {});

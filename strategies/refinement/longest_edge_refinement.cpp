@@ -8,6 +8,7 @@ LongestEdgeRefinementOptions LongestEdgeRefinementOptions::read(JsonOptions& in)
   o.quality_flips = in.boolean("quality_flips", o.quality_flips);
   o.flips.threshold = in.number("flip_threshold", o.flips.threshold, 0.0, 1.0);
   o.flips.max_passes = in.integer("flip_passes", o.flips.max_passes, 1, 100);
+  o.flips.edge_removal = in.boolean("edge_removal", o.flips.edge_removal);
   return o;
 }
 

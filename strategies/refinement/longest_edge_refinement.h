@@ -1,7 +1,8 @@
 #pragma once
 // Refinement policy "longest_edge": split the longest edge of every tet longer than l, until none is
 // (core/ops/longest_edge_bisection.h), then, unless switched off, quality-driven 2-3 / 3-2 / 4-4 flips
-// around tets of low mean ratio (core/ops/quality_flips.h).
+// (and, with edge_removal, removals of edges with 5-7 tets) around tets of low mean ratio
+// (core/ops/quality_flips.h).
 #include <nlohmann/json.hpp>
 
 #include "core/interfaces/mesh_strategies.h"
@@ -18,7 +19,8 @@ struct LongestEdgeRefinementOptions {
   static LongestEdgeRefinementOptions read(JsonOptions& in);
   nlohmann::json to_json() const {
     return {{"max_passes", bisection.max_passes}, {"quality_flips", quality_flips},
-            {"flip_threshold", flips.threshold}, {"flip_passes", flips.max_passes}};
+            {"flip_threshold", flips.threshold}, {"flip_passes", flips.max_passes},
+            {"edge_removal", flips.edge_removal}};
   }
 };
 

@@ -12,6 +12,7 @@ SplitCollapseOptions SplitCollapseOptions::read(JsonOptions& in) {
   o.quality_flips = in.boolean("quality_flips", o.quality_flips);
   o.flips.threshold = in.number("flip_threshold", o.flips.threshold, 0.0, 1.0);
   o.flips.max_passes = in.integer("flip_passes", o.flips.max_passes, 1, 100);
+  o.flips.edge_removal = in.boolean("edge_removal", o.flips.edge_removal);
   o.peel_below_sj = in.number("peel_below_sj", o.peel_below_sj, 0.0, 1.0);
   return o;
 }
@@ -21,6 +22,7 @@ nlohmann::json SplitCollapseOptions::to_json() const {
           {"collapse_quality", collapse.min_quality}, {"collapse_passes", collapse.max_passes},
           {"max_passes", bisection.max_passes}, {"quality_flips", quality_flips},
           {"flip_threshold", flips.threshold},  {"flip_passes", flips.max_passes},
+          {"edge_removal", flips.edge_removal},
           {"peel_below_sj", peel_below_sj}};
 }
 

@@ -3,7 +3,8 @@
 // Edges longer than split_factor * l are bisected (longest edge of each tet first,
 // core/ops/longest_edge_bisection.h), edges shorter than collapse_factor * l lose an interior end
 // (core/ops/short_edge_collapse.h), flat tets with two or three boundary faces are peeled off
-// (core/ops/boundary_peel.h), then quality-driven 2-3 / 3-2 / 4-4 flips. Splitting alone
+// (core/ops/boundary_peel.h), then quality-driven 2-3 / 3-2 / 4-4 flips
+// (and, with edge_removal, removals of edges with 5-7 tets). Splitting alone
 // (policy "longest_edge") can only make edges shorter, so every over-split region stays over-split
 // for the rest of the run; the collapse is what keeps the tet count near volume / (l^3 / 8.5).
 // The factors 4/3 and 4/5 are the usual isotropic-remeshing pair (Botsch & Kobbelt 2004). The two
