@@ -117,18 +117,32 @@ TEST_CASE("quality flips leave a mesh alone when no flip would improve it", "[op
   CHECK(m.num_live_tets() == 3);
 }
 
-TEST_CASE("quality flips on a refined ball never lower the minimum and keep it valid", "[ops][flips]") {
+TEST_CASE("quality flips on a jittered ball never lower the minimum, move no vertex and keep the boundary", "[ops][flips]") {
   TetMesh m = test::tet_ball(2);
   // Jitter interior vertices deterministically to make bad tets.
   for (int v = 0; v < m.num_vertices(); ++v)
-    if (!m.is_boundary_vertex(v)) m.positions[v] += 0.02 * Vec3(std::sin(3.1 * v), std::cos(1.7 * v), std::sin(0.9 * v + 1));
+    if (!m.is_boundary_vertex(v)) m.positions[v] += 0.08 * Vec3(std::sin(3.1 * v), std::cos(1.7 * v), std::sin(0.9 * v + 1));
   REQUIRE(m.check_invariants().ok);
   const double before = min_mean_ratio(m), volume = m.total_volume();
-  const QualityFlipStats s = improve_by_flips(m, QualityFlipOptions{0.5, 5, 1e-3});
+  const TriMesh boundary_before = m.boundary_surface();
+  const std::vector<Vec3> positions = m.positions;
+  QualityFlipOptions o{0.9, 5, 1e-3};
+  SECTION("with 2-3, 3-2 and 4-4 flips") {}
+  SECTION("and with edge removal too") { o.edge_removal = true; }
+  const QualityFlipStats s = improve_by_flips(m, o);
+  CHECK(s.total() > 0);  // the jitter leaves tets under 0.9 that a flip improves
+  if (o.edge_removal) CHECK(s.edge_removals > 0);
   CHECK(m.check_invariants().ok);
   CHECK(min_mean_ratio(m) >= before);
   CHECK(m.total_volume() == Approx(volume));
-  INFO("flips " << s.total());
+  // Flips move no vertex and leave M's boundary as it was, face for face.
+  CHECK(m.positions == positions);
+  std::vector<Tri> faces_before = boundary_before.faces, faces_after = m.boundary_surface().faces;
+  for (auto* faces : {&faces_before, &faces_after}) {
+    for (Tri& t : *faces) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    std::sort(faces->begin(), faces->end());
+  }
+  CHECK(faces_after == faces_before);
 }
 
 TEST_CASE("touch clock: a failed try stands until an operator touches one of its vertices", "[flips]") {

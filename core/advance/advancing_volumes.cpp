@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/ops/quality_flips.h"
 #include "core/quality/mesh_quality.h"
 
 namespace advol {
@@ -281,6 +282,23 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.straggler_collapses = collapse_stragglers(mesh, guard, in.queries.closest, stragglers);
     mesh.compact();
     record_stage(result, "stragglers");
+  }
+  if (o.final_edge_removal) {
+    // Flips move no vertex and never touch M's boundary, so T's fit and the stall verdict stay; kept
+    // only if neither the worst scaled Jacobian nor the worst dihedral angle got worse.
+    const MeshQualityBrief before = mesh_quality_brief(mesh);
+    TetMesh snapshot = mesh;
+    QualityFlipOptions flips;
+    flips.threshold = o.final_edge_removal_threshold;
+    flips.edge_removal = true;
+    result.final_edge_removals = improve_by_flips(mesh, flips).edge_removals;
+    mesh.compact();
+    const MeshQualityBrief after = mesh_quality_brief(mesh);
+    if (after.min_sj < before.min_sj || after.min_dihedral_deg < before.min_dihedral_deg) {
+      mesh = std::move(snapshot);
+      result.final_edge_removals = 0;
+    }
+    record_stage(result, "edge removal");
   }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex

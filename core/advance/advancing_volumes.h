@@ -91,6 +91,10 @@ struct AdvanceOptions {
   // neighbour on T where the new tets keep the frozen pull's floors (core/advance/straggler_collapse.h).
   // Off in the thesis.
   bool collapse_stragglers = false;
+  // Very last: quality flips with edge removal around tets of mean ratio below the threshold
+  // (core/ops/quality_flips.h), kept only if the worst tet is no worse. Off in the thesis.
+  bool final_edge_removal = false;
+  double final_edge_removal_threshold = 0.8;
   // With the frozen pull: vertices it left away from T get a second try, pulled with the guard
   // alone and the tets around them relaxed, kept only if those keep the floors; so do faces whose
   // middle it left away from T (with split_far_faces), split at the midpoint (reach_target.h).
@@ -130,7 +134,7 @@ class IterationObserver {
 // The worst tet after one step of the run's end, so that a loss of quality can be traced to the step
 // that made it (each is one parallel pass over the tets).
 struct StageQuality {
-  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation", "stragglers"
+  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation", "stragglers", "edge removal"
   double min_scaled_jacobian = 0, min_dihedral_deg = 0;
 };
 
@@ -149,6 +153,7 @@ struct AdvanceResult {
   long long final_peels = 0;
   WorstTetRelaxationStats worst_tet_relaxation;
   StragglerCollapseStats straggler_collapses;
+  long long final_edge_removals = 0;
   long long relaxed_pulls = 0;
   long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
   long long ears_closed = 0;             // summed over the iterations

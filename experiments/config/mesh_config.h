@@ -39,6 +39,7 @@ struct MeshConfig {
   double final_peel_below_sj = 0;       // last: peel flat two- and three-face boundary tets near T; 0: off (thesis)
   bool relax_worst_tets = false;        // very last: max-min moves for the vertices of tets under the pull's floors
   bool collapse_stragglers = false;     // then: vertices still away from T merge into a neighbour on T, under the pull's floors
+  bool final_edge_removal = false;      // last: flips with edge removal, kept if the worst tet is no worse
   bool relax_stragglers = false;        // with the frozen pull: a second try with the tets around relaxed (vertices and far faces)
   double ear_closing_angle = 0;         // after each advance: close concave boundary edges under this exterior angle, degrees; 0: off (thesis)
   double ear_closing_min_sj = 0.1;      // ... with tets of at least this scaled Jacobian

@@ -144,6 +144,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   o.final_peel_below_sj = config.final_peel_below_sj;
   o.relax_worst_tets = config.relax_worst_tets;
   o.collapse_stragglers = config.collapse_stragglers;
+  o.final_edge_removal = config.final_edge_removal;
   o.relax_stragglers = config.relax_stragglers;
   o.ear_closing.max_angle_deg = config.ear_closing_angle;
   o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
@@ -223,6 +224,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
                                 {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
                                 {"moves", result.worst_tet_relaxation.moves}}},
+      {"final_edge_removals", result.final_edge_removals},
       {"straggler_collapses", {{"stragglers", result.straggler_collapses.stragglers},
                                {"collapsed", result.straggler_collapses.collapsed},
                                {"refused_topology", result.straggler_collapses.refused_topology},
