@@ -102,11 +102,13 @@ OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::a
     if (!(0 <= t[0] && t[0] < t[1] && t[1] < t[2] && t[2] < n)) return OpResult::refused(OpRefusal::kBadInput);
     for (const auto& [i, j] : {std::pair{t[0], t[1]}, std::pair{t[1], t[2]}, std::pair{t[0], t[2]}}) ++uses[{i, j}];
   }
+  auto is_side = [n](const std::pair<int, int>& edge) {  // of the polygon, not a diagonal
+    return edge.second - edge.first == 1 || (edge.first == 0 && edge.second == n - 1);
+  };
   int diagonals = 0;
   for (const auto& [edge, count] : uses) {
-    const bool side = edge.second - edge.first == 1 || (edge.first == 0 && edge.second == n - 1);
-    if (count != (side ? 1 : 2)) return OpResult::refused(OpRefusal::kBadInput);
-    diagonals += !side;
+    if (count != (is_side(edge) ? 1 : 2)) return OpResult::refused(OpRefusal::kBadInput);
+    diagonals += !is_side(edge);
   }
   if (diagonals != n - 3 || static_cast<int>(uses.size()) != n + diagonals) return OpResult::refused(OpRefusal::kBadInput);
   std::vector<Tet> fresh;
@@ -117,11 +119,9 @@ OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::a
     fresh.push_back({b, i, k, j});
   }
   if (!all_positive(mesh, fresh)) return OpResult::refused(OpRefusal::kWouldInvert);
-  for (const auto& [edge, count] : uses) {
-    const bool side = edge.second - edge.first == 1 || (edge.first == 0 && edge.second == n - 1);
-    if (!side && edge_exists(mesh, er.ring[edge.first], er.ring[edge.second]))
+  for (const auto& [edge, count] : uses)
+    if (!is_side(edge) && edge_exists(mesh, er.ring[edge.first], er.ring[edge.second]))
       return OpResult::refused(OpRefusal::kWouldDuplicate);
-  }
   if (n == 3 && face_exists(mesh, er.ring[0], er.ring[1], er.ring[2])) return OpResult::refused(OpRefusal::kWouldDuplicate);
   return apply(mesh, er.tets, fresh);
 }
