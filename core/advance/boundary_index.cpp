@@ -36,6 +36,17 @@ std::vector<int> BoundaryIndex::boundary_neighbours(int v) const {
   return out;
 }
 
+std::vector<Tri> BoundaryIndex::umbrella_after_collapse(int keep, int remove) const {
+  std::vector<Tri> out;
+  for (const int* f = umbrella_begin(remove); f != umbrella_end(remove); ++f) {
+    Tri t = faces_[*f];
+    if (std::find(t.begin(), t.end(), keep) != t.end()) continue;
+    std::replace(t.begin(), t.end(), remove, keep);
+    out.push_back(t);
+  }
+  return out;
+}
+
 Box3 BoundaryIndex::face_box(const TetMesh& mesh, int f) const {
   Box3 b;
   for (int v : faces_[f]) b.extend(mesh.positions[v]);

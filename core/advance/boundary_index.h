@@ -28,6 +28,9 @@ class BoundaryIndex {
   const std::vector<int>& boundary_vertices() const { return boundary_vertices_; }
   // Boundary neighbours of v (vertices sharing a boundary edge with v), sorted.
   std::vector<int> boundary_neighbours(int v) const;
+  // The faces that replace the umbrella of `remove` when it collapses into its boundary neighbour
+  // `keep`: its faces without `keep`, with `keep` in its place (the two on the edge vanish).
+  std::vector<Tri> umbrella_after_collapse(int keep, int remove) const;
 
   // Re-grids the umbrella of v after its position changed in `mesh`.
   void update_vertex(const TetMesh& mesh, int v);

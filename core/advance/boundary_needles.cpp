@@ -84,16 +84,11 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     // Where the front stopped short of T the old faces are farther already: no farther than they were.
     double allowed = options.max_face_distance;
     for (int f : removed) allowed = std::max(allowed, centroid_distance(boundary.face(f)));
-    std::vector<Tri> added;
-    bool near_target = true;
-    for (int f : removed) {
-      Tri t = boundary.face(f);
-      if (std::find(t.begin(), t.end(), keep) != t.end()) continue;
-      std::replace(t.begin(), t.end(), remove, keep);
-      if (centroid_distance(t) > allowed) { near_target = false; break; }
-      added.push_back(t);
+    const std::vector<Tri> added = boundary.umbrella_after_collapse(keep, remove);
+    if (std::any_of(added.begin(), added.end(), [&](const Tri& t) { return centroid_distance(t) > allowed; })) {
+      ++stats.refused_distance;
+      continue;
     }
-    if (!near_target) { ++stats.refused_distance; continue; }
     if (!guard.replacement_keeps_boundary_embedded(removed, added)) { ++stats.refused_intersection; continue; }
     if (!apply_edge_collapse(mesh, best)) { ++stats.refused_topology; continue; }
     ++stats.collapsed;

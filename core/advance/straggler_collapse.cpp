@@ -14,6 +14,7 @@ namespace {
 struct Candidate {
   double worst_new_sj;
   int keep;
+  CollapsePlan plan;  // for the mesh as it is before any try (each failed try is put back)
   bool operator<(const Candidate& o) const { return std::pair(-worst_new_sj, keep) < std::pair(-o.worst_new_sj, o.keep); }
 };
 
@@ -49,25 +50,20 @@ StragglerCollapseStats collapse_stragglers(TetMesh& mesh, MoveGuard& guard, cons
     std::vector<Candidate> candidates;
     for (int u : guard.boundary().boundary_neighbours(v)) {
       if (distance(mesh.positions[u]) > options.reach) continue;
-      const CollapsePlan plan = plan_edge_collapse(mesh, u, v);
+      CollapsePlan plan = plan_edge_collapse(mesh, u, v);
       if (!plan.feasible()) continue;
       reached = std::max(reached, kDistance);
-      // v's umbrella faces without u take u in v's place; the two on the edge uv vanish.
-      std::vector<Tri> added;
-      bool near_target = true;
-      for (int f : umbrella) {
-        Tri t = guard.boundary().face(f);
-        if (std::find(t.begin(), t.end(), u) != t.end()) continue;
-        std::replace(t.begin(), t.end(), v, u);
-        const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
-        if (distance(centroid) > options.relaxation.max_face_distance) { near_target = false; break; }
-        added.push_back(t);
-      }
-      if (!near_target) continue;
+      const std::vector<Tri> added = guard.boundary().umbrella_after_collapse(u, v);
+      if (std::any_of(added.begin(), added.end(), [&](const Tri& t) {
+            const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+            return distance(centroid) > options.relaxation.max_face_distance;
+          }))
+        continue;
       reached = std::max(reached, kIntersection);
       if (!guard.replacement_keeps_boundary_embedded(umbrella, added)) continue;
       reached = kQuality;
-      candidates.push_back({worst_scaled_jacobian(mesh, plan.new_tets), u});
+      const double worst_new_sj = worst_scaled_jacobian(mesh, plan.new_tets);
+      candidates.push_back({worst_new_sj, u, std::move(plan)});
     }
     std::sort(candidates.begin(), candidates.end());
     const std::vector<int> around_before = tets_touching(mesh, mesh.vertex_star(v));
@@ -75,7 +71,7 @@ StragglerCollapseStats collapse_stragglers(TetMesh& mesh, MoveGuard& guard, cons
     bool kept = false;
     for (const Candidate& c : candidates) {
       const TetMesh snapshot = mesh;
-      const OpResult collapse = collapse_edge(mesh, c.keep, v);
+      const OpResult collapse = apply_edge_collapse(mesh, c.plan);
       if (collapse.applied) {
         guard.rebuild();
         relax_worst_tets_among(mesh, guard, closest, collapse.new_tets, options.relaxation);

@@ -110,7 +110,8 @@ OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::a
     if (count != (is_side(edge) ? 1 : 2)) return OpResult::refused(OpRefusal::kBadInput);
     diagonals += !is_side(edge);
   }
-  if (diagonals != n - 3 || static_cast<int>(uses.size()) != n + diagonals) return OpResult::refused(OpRefusal::kBadInput);
+  // With n - 2 triangles, n - 3 diagonals used twice leave exactly n side uses: every side once.
+  if (diagonals != n - 3) return OpResult::refused(OpRefusal::kBadInput);
   std::vector<Tet> fresh;
   fresh.reserve(2 * triangles.size());
   for (const auto& t : triangles) {
