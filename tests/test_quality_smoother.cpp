@@ -66,6 +66,30 @@ TEST_CASE("quality smoother: skip_above leaves vertices whose stars are already 
   }
 }
 
+TEST_CASE("quality smoother: settle_gain leaves a vertex whose first step would gain little, and only that one", "[smoothing]") {
+  // The centre of the octahedron ball a hair off its optimum: its first step would lower the star's
+  // energy by far less than 3%, so with settle_gain 0.03 it stays, bit for bit; without, it moves.
+  // Far off, the step gains more than that and the vertex moves either way.
+  for (const double offset : {0.002, 0.3}) {
+    for (const double settle_gain : {0.0, 0.03}) {
+      INFO("offset " << offset << ", settle_gain " << settle_gain);
+      TetMesh m = test::octahedron_ball();
+      const Vec3 displaced(offset, 0.5 * offset, -0.3 * offset);
+      m.positions[0] = displaced;
+      const TriMesh target = m.boundary_surface();
+      const AabbTree tree(face_boxes(target));
+      MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
+      QualitySmootherOptions o;
+      o.smooth_boundary = false;
+      o.settle_gain = settle_gain;
+      o.line_search_halvings = 12;  // trial steps down to 1e-4 of an edge: fine enough for the near one
+      QualitySmoother(o).smooth(m, guard);
+      const bool stayed = m.positions[0] == displaced;
+      CHECK(stayed == (offset < 0.01 && settle_gain > 0));
+    }
+  }
+}
+
 TEST_CASE("quality smoother: skipping vertices settled in an unchanged star gives the same mesh, bit for bit", "[smoothing]") {
   // One smoother kept across passes (it remembers settled stars) against a fresh one every pass (it
   // smooths every vertex): the positions must agree exactly after every pass.

@@ -26,6 +26,7 @@ QualitySmootherOptions QualitySmootherOptions::read(JsonOptions& in) {
   o.front_fairing = in.number("front_fairing", o.front_fairing, 0.0, 1.0);
   o.fairing_fade_distance = in.number("fairing_fade_distance", o.fairing_fade_distance, 0.0, 100.0);
   o.skip_above = in.number("skip_above", o.skip_above, 0.0, 1.0);
+  o.settle_gain = in.number("settle_gain", o.settle_gain, 0.0, 1.0);
   return o;
 }
 
@@ -163,6 +164,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       if (!(len > 0)) break;
       dir /= len;
       double alpha = options_.initial_step * h_edge;
+      if (!on_front && len * alpha < options_.settle_gain * e0) break;  // settled: see settle_gain
       bool moved = false;
       for (int k = 0; k <= options_.line_search_halvings && !moved; ++k, alpha *= 0.5) {
         const Vec3 cand = constrain(x + alpha * dir);

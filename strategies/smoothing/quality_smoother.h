@@ -32,12 +32,17 @@ struct QualitySmootherOptions {
   // Vertices off the front whose every tet already has mean ratio >= skip_above are left alone (a
   // descent step there buys little and costs most of a pass); 1 smooths every vertex.
   double skip_above = 1.0;
+  // A vertex off the front whose full first step would lower its star's energy by less than this
+  // fraction (first-order estimate: gradient norm times step) counts as settled without a line search,
+  // so its star stays unchanged to the bit and the next passes skip it and, once they settle too, its
+  // neighbours: the interior stops being re-polished, by steps far below l, every pass. 0 never.
+  double settle_gain = 0.0;
   static QualitySmootherOptions read(JsonOptions& in);
   nlohmann::json to_json() const {
     return {{"exponent", exponent}, {"steps_per_vertex", steps_per_vertex}, {"initial_step", initial_step},
             {"line_search_halvings", line_search_halvings}, {"smooth_boundary", smooth_boundary},
             {"front_fairing", front_fairing}, {"fairing_fade_distance", fairing_fade_distance},
-            {"skip_above", skip_above}};
+            {"skip_above", skip_above}, {"settle_gain", settle_gain}};
   }
 };
 
