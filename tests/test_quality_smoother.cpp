@@ -50,19 +50,28 @@ TEST_CASE("quality smoother: a displaced interior vertex moves back, the worst t
   test::require_valid(m, volume);  // an interior move keeps the region
 }
 
+namespace {
+
+// True if one smoothing pass (interior only) leaves the octahedron ball's centre, put at `displaced`,
+// exactly where it is.
+bool centre_stays(const Vec3& displaced, QualitySmootherOptions o) {
+  TetMesh m = test::octahedron_ball();
+  m.positions[0] = displaced;
+  const TriMesh target = m.boundary_surface();
+  const AabbTree tree(face_boxes(target));
+  MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
+  o.smooth_boundary = false;
+  QualitySmoother(o).smooth(m, guard);
+  return m.positions[0] == displaced;
+}
+
+}  // namespace
+
 TEST_CASE("quality smoother: skip_above leaves vertices whose stars are already good enough", "[smoothing]") {
   for (double skip_above : {0.0, 1.0}) {
-    TetMesh m = test::octahedron_ball();
-    const Vec3 displaced(0.55, 0.2, -0.1);
-    m.positions[0] = displaced;
-    const TriMesh target = m.boundary_surface();
-    const AabbTree tree(face_boxes(target));
-    MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
     QualitySmootherOptions o;
-    o.smooth_boundary = false;
     o.skip_above = skip_above;  // 0: every star counts as good; 1: none does
-    QualitySmoother(o).smooth(m, guard);
-    CHECK((m.positions[0] == displaced) == (skip_above == 0.0));
+    CHECK(centre_stays(Vec3(0.55, 0.2, -0.1), o) == (skip_above == 0.0));
   }
 }
 
@@ -73,19 +82,10 @@ TEST_CASE("quality smoother: settle_gain leaves a vertex whose first step would 
   for (const double offset : {0.002, 0.3}) {
     for (const double settle_gain : {0.0, 0.03}) {
       INFO("offset " << offset << ", settle_gain " << settle_gain);
-      TetMesh m = test::octahedron_ball();
-      const Vec3 displaced(offset, 0.5 * offset, -0.3 * offset);
-      m.positions[0] = displaced;
-      const TriMesh target = m.boundary_surface();
-      const AabbTree tree(face_boxes(target));
-      MoveGuard guard(m, target, tree, 0.5, GuardOptions{5});
       QualitySmootherOptions o;
-      o.smooth_boundary = false;
       o.settle_gain = settle_gain;
       o.line_search_halvings = 12;  // trial steps down to 1e-4 of an edge: fine enough for the near one
-      QualitySmoother(o).smooth(m, guard);
-      const bool stayed = m.positions[0] == displaced;
-      CHECK(stayed == (offset < 0.01 && settle_gain > 0));
+      CHECK(centre_stays(Vec3(offset, 0.5 * offset, -0.3 * offset), o) == (offset < 0.01 && settle_gain > 0));
     }
   }
 }
