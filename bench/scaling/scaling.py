@@ -8,6 +8,10 @@ speed-up from 1 to 2 threads. Every figure comes from one run on one machine: qu
 
   /usr/bin/python3 bench/scaling/scaling.py [--models sphere,duck,bone] [--edges 0.08,0.04,0.02]
       [--threads 1,2] [--advol build/advol] [--work /tmp/advol-scaling] [--timeout 1800] [--report-only]
+      [--resume] [--cached-only]
+
+--resume reuses a run whose folder already holds its finished result (same command), so a long study
+can be stopped and taken up again; --cached-only runs nothing and reports the cached runs it finds.
 """
 import argparse
 import json
@@ -19,7 +23,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "bench", "peers"))
-from measure import run_measured  # noqa: E402
+from measure import parse_gnu_time, run_measured  # noqa: E402
 
 
 def parse_args(argv):
@@ -33,6 +37,8 @@ def parse_args(argv):
     p.add_argument("--timeout", type=float, default=1800)
     p.add_argument("--out", default=HERE, help="where RESULTS.md and scaling.png go")
     p.add_argument("--report-only", action="store_true", help="rewrite RESULTS.md and scaling.png from results.json")
+    p.add_argument("--resume", action="store_true", help="reuse runs already finished in --work with the same command")
+    p.add_argument("--cached-only", action="store_true", help="run nothing: report the runs finished in --work")
     return p.parse_args(argv)
 
 
@@ -44,13 +50,34 @@ def run_one(opts, model, edge, threads):
             "--config", os.path.join(ROOT, "configs", "default.json"), "--quiet",
             "--set", "target_edge_length=%g" % edge, "--set", "limits.threads=%d" % threads,
             "--set", "limits.timeout_seconds=%d" % int(opts.timeout)]
-    record = run_measured(argv, opts.timeout + 60, run_dir, os.path.join(run_dir, "log.txt"))
-    record.update({"model": model, "edge": edge, "threads": threads})
+    log_path = os.path.join(run_dir, "log.txt")
     summary_path = os.path.join(run_dir, "out.summary.json")
+    record = cached_run(argv, run_dir, log_path, summary_path) if opts.resume or opts.cached_only else None
+    if record is None:
+        if opts.cached_only:
+            return None
+        record = run_measured(argv, opts.timeout + 60, run_dir, log_path)
+    record.update({"model": model, "edge": edge, "threads": threads})
     if os.path.exists(summary_path):
         with open(summary_path) as f:
             s = json.load(f)
         record.update({"tets": s["tets"], "stop_reason": s["stop_reason"], "converged": s["converged"]})
+    return record
+
+
+def cached_run(argv, run_dir, log_path, summary_path):
+    """The record of a finished run of this very command in run_dir (GNU time's output and the
+    summary both written, the log's first line the command), or None."""
+    time_path = os.path.join(run_dir, "time.txt")
+    if not (os.path.exists(time_path) and os.path.exists(summary_path) and os.path.exists(log_path)):
+        return None
+    with open(log_path) as f:
+        if f.readline().rstrip("\n") != "$ " + " ".join(argv):
+            return None
+    record = parse_gnu_time(time_path)
+    if record.get("wall_s") is None:
+        return None
+    record["timed_out"] = False
     return record
 
 
@@ -152,6 +179,8 @@ def main(argv):
         for edge in [float(e) for e in opts.edges.split(",")]:
             for threads in [int(t) for t in opts.threads.split(",")]:
                 r = run_one(opts, model, edge, threads)
+                if r is None:
+                    continue  # --cached-only and not run yet
                 print("scaling: %s l=%g threads=%d: %s tets, %.1f s, %s MB" % (
                     model, edge, threads, r.get("tets", "-"), r.get("wall_s") or float("nan"),
                     fmt(r["peak_kb"] / 1024 if r.get("peak_kb") else None, ".0f")), flush=True)
