@@ -10,7 +10,7 @@ speed-up from 1 to 2 threads. Every figure comes from one run on one machine: qu
       [--threads 1,2] [--advol build/advol] [--work /tmp/advol-scaling] [--timeout 1800] [--report-only]
       [--resume] [--cached-only]
 
---resume reuses a run whose folder already holds its finished result (same command), so a long study
+--resume reuses a run whose folder already holds its finished record (same command and timeout), so a long study
 can be stopped and taken up again; --cached-only runs nothing and reports the cached runs it finds.
 """
 import argparse
@@ -23,7 +23,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "bench", "peers"))
-from measure import parse_gnu_time, run_measured  # noqa: E402
+from measure import run_measured  # noqa: E402
 
 
 def parse_args(argv):
@@ -50,34 +50,34 @@ def run_one(opts, model, edge, threads):
             "--config", os.path.join(ROOT, "configs", "default.json"), "--quiet",
             "--set", "target_edge_length=%g" % edge, "--set", "limits.threads=%d" % threads,
             "--set", "limits.timeout_seconds=%d" % int(opts.timeout)]
-    log_path = os.path.join(run_dir, "log.txt")
+    record_path = os.path.join(run_dir, "record.json")
+    if opts.resume or opts.cached_only:
+        cached = cached_record(record_path, argv, opts.timeout)
+        if cached is not None or opts.cached_only:
+            return cached
+    if os.path.exists(record_path):
+        os.remove(record_path)  # a run stopped half-way must not leave the previous run's record
+    record = run_measured(argv, opts.timeout + 60, run_dir, os.path.join(run_dir, "log.txt"))
+    record.update({"model": model, "edge": edge, "threads": threads, "argv": argv, "timeout_s": opts.timeout})
     summary_path = os.path.join(run_dir, "out.summary.json")
-    record = cached_run(argv, run_dir, log_path, summary_path) if opts.resume or opts.cached_only else None
-    if record is None:
-        if opts.cached_only:
-            return None
-        record = run_measured(argv, opts.timeout + 60, run_dir, log_path)
-    record.update({"model": model, "edge": edge, "threads": threads})
     if os.path.exists(summary_path):
         with open(summary_path) as f:
             s = json.load(f)
         record.update({"tets": s["tets"], "stop_reason": s["stop_reason"], "converged": s["converged"]})
+    with open(record_path + ".tmp", "w") as f:
+        json.dump(record, f, indent=1)
+    os.replace(record_path + ".tmp", record_path)  # written last: its presence means the run finished
     return record
 
 
-def cached_run(argv, run_dir, log_path, summary_path):
-    """The record of a finished run of this very command in run_dir (GNU time's output and the
-    summary both written, the log's first line the command), or None."""
-    time_path = os.path.join(run_dir, "time.txt")
-    if not (os.path.exists(time_path) and os.path.exists(summary_path) and os.path.exists(log_path)):
+def cached_record(record_path, argv, timeout_s):
+    """The record a finished run of this very command (same argv and timeout) left, or None."""
+    if not os.path.exists(record_path):
         return None
-    with open(log_path) as f:
-        if f.readline().rstrip("\n") != "$ " + " ".join(argv):
-            return None
-    record = parse_gnu_time(time_path)
-    if record.get("wall_s") is None:
+    with open(record_path) as f:
+        record = json.load(f)
+    if record.get("argv") != argv or record.get("timeout_s") != timeout_s:
         return None
-    record["timed_out"] = False
     return record
 
 
