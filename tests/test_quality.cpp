@@ -315,6 +315,34 @@ TEST_CASE("tet_mean_ratio_below agrees with tet_mean_ratio < threshold, also at 
   CHECK(above > 1000);
 }
 
+TEST_CASE("tet_min_dihedral_deg is the least of the six dihedral angles bit for bit, also for slivers and needles", "[quality]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int flat = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Vec3 p[4];
+    for (auto& x : p) x = Vec3(u(rng), u(rng), u(rng));
+    // Every third tet squashed towards a plane, a line or a point by up to 1e-12: there several
+    // angles are within rounding of 0 or 180 degrees and the cosines alone cannot order them.
+    if (i % 3 == 0) {
+      const double squash = std::ldexp(1.0, -static_cast<int>(rng() % 40));
+      const int mode = static_cast<int>(rng() % 3);
+      for (auto& x : p) {
+        if (mode == 0) x.z() *= squash;                  // sliver or cap
+        if (mode == 1) { x.y() *= squash; x.z() *= squash; }  // needle
+        if (mode == 2) x = p[0] + squash * (x - p[0]);   // tiny
+      }
+      if (squash < 1e-6) ++flat;
+    }
+    const auto angles = tet_dihedral_angles_deg(p[0], p[1], p[2], p[3]);
+    REQUIRE(tet_min_dihedral_deg(p[0], p[1], p[2], p[3]) == *std::min_element(angles.begin(), angles.end()));
+  }
+  CHECK(flat > 1000);
+  const Vec3 o(0, 0, 0), x(1, 0, 0), y(0, 1, 0);
+  CHECK(tet_min_dihedral_deg(o, x, y, Vec3(2, 2, 0)) == 0.0);  // flat: four points in a plane
+  CHECK(tet_min_dihedral_deg(o, x, 2 * x, y) == 0.0);          // a face of zero area
+}
+
 TEST_CASE("the per-iteration brief of mesh quality is mesh_quality's figures bit for bit", "[quality]") {
   TetMesh m = jittered_grid(8);
   // One inverted and one flat tet beside the grid, so the counts and the minimum are not trivial.

@@ -14,7 +14,7 @@ FloorShape floor_shape(const TetMesh& mesh, int t, int v, const Vec3& p, const B
   FloorShape shape;
   shape.scaled_jacobian = tet_scaled_jacobian(x[0], x[1], x[2], x[3]);
   if (floors.min_dihedral_deg > 0)
-    for (double a : tet_dihedral_angles_deg(x[0], x[1], x[2], x[3])) shape.min_dihedral_deg = std::min(shape.min_dihedral_deg, a);
+    shape.min_dihedral_deg = std::min(shape.min_dihedral_deg, tet_min_dihedral_deg(x[0], x[1], x[2], x[3]));
   return shape;
 }
 

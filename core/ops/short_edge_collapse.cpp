@@ -57,6 +57,29 @@ bool is_short(const TetMesh& mesh, int a, int b, const EdgeSizing& min_length, d
   return sq < bound * bound;
 }
 
+// The scan finds each edge once per tet around it (about five times), the copies equal in every
+// field. Dropping them before the sort, bucketed by lower end (a counting sort, linear), leaves the
+// sort a fifth of the items: it was 5% of a run.
+std::vector<ShortEdge> without_copies(const std::vector<ShortEdge>& found, int num_vertices) {
+  std::vector<int> first(num_vertices + 1, 0);
+  for (const ShortEdge& e : found) ++first[e.edge[0] + 1];
+  for (int v = 0; v < num_vertices; ++v) first[v + 1] += first[v];
+  std::vector<ShortEdge> by_lower_end(found.size());
+  std::vector<int> next(first.begin(), first.end() - 1);
+  for (const ShortEdge& e : found) by_lower_end[next[e.edge[0]]++] = e;
+  std::vector<ShortEdge> distinct;
+  distinct.reserve(found.size() / 4 + 1);
+  for (int v = 0; v < num_vertices; ++v) {
+    const size_t bucket = distinct.size();  // a vertex has a handful of short edges: search linearly
+    for (int k = first[v]; k < first[v + 1]; ++k) {
+      const int other = by_lower_end[k].edge[1];
+      if (std::none_of(distinct.begin() + bucket, distinct.end(), [&](const ShortEdge& e) { return e.edge[1] == other; }))
+        distinct.push_back(by_lower_end[k]);
+    }
+  }
+  return distinct;
+}
+
 std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_length) {
   std::vector<ShortEdge> out = scan_live_tets<ShortEdge>(mesh, [&](int t, std::vector<ShortEdge>& found) {
     const Tet& v = mesh.tets[t];
@@ -66,12 +89,9 @@ std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_le
         found.push_back({sq, {std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])}});
     }
   });
-  // Copies of one edge (one per tet around it) are equal in every field, so any sort orders the
-  // distinct ones alike.
-  tbb::parallel_sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end(), [](const ShortEdge& x, const ShortEdge& y) { return x.edge == y.edge; }),
-            out.end());
-  return out;
+  std::vector<ShortEdge> distinct = without_copies(out, mesh.num_vertices());
+  tbb::parallel_sort(distinct.begin(), distinct.end());
+  return distinct;
 }
 
 }  // namespace

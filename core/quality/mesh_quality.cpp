@@ -105,10 +105,9 @@ MeshQualityBrief mesh_quality_brief(const TetMesh& mesh) {
   std::vector<double> sj(n), min_dihedral(n), volume(n);
   std::vector<signed char> orientation(n);
   measure_live_tets(mesh, live, [&](size_t k, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-    // The same calls tet_quality() makes for these three measures.
+    // The values tet_quality() gives for these measures (its min dihedral bit for bit).
     sj[k] = tet_scaled_jacobian(a, b, c, d);
-    const auto angles = tet_dihedral_angles_deg(a, b, c, d);
-    min_dihedral[k] = *std::min_element(angles.begin(), angles.end());
+    min_dihedral[k] = tet_min_dihedral_deg(a, b, c, d);
     volume[k] = tet_signed_volume(a, b, c, d);
     orientation[k] = static_cast<signed char>(orient3d(a, b, c, d));
   });

@@ -42,36 +42,71 @@ double tet_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
   return kSqrt2 * jac / denominator;
 }
 
-std::array<double, 6> tet_dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+namespace {
+
+// Face normals in the kTetFace order: all outward for a positive tet, all inward for an inverted
+// one; the angle between two of them is the same either way. False if a face has zero area.
+bool face_normals(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, Vec3 (&n)[4]) {
   const Vec3 p[4] = {a, b, c, d};
-  // Face normals in the kTetFace order: all outward for a positive tet, all inward for an
-  // inverted one; the angle between two of them is the same either way.
-  Vec3 n[4];
   for (int f = 0; f < 4; ++f) {
     const Vec3& q0 = p[kTetFace[f][0]];
     n[f] = (p[kTetFace[f][1]] - q0).cross(p[kTetFace[f][2]] - q0);
+    if (n[f].squaredNorm() == 0) return false;
   }
+  return true;
+}
+
+// The two faces that share edge e of kTetEdge: those opposite its two other vertices.
+std::array<int, 2> faces_at_edge(int e) {
+  const int i = kTetEdge[e][0], j = kTetEdge[e][1];
+  std::array<int, 2> other{};
+  int m = 0;
+  for (int v = 0; v < 4; ++v) if (v != i && v != j) other[m++] = v;
+  return other;
+}
+
+double dihedral_at_edge_deg(const Vec3 (&n)[4], int e) {
+  const auto [k, l] = faces_at_edge(e);
+  // atan2 is accurate near 0 and 180 degrees, where acos of a dot product is not.
+  const double between_normals = std::atan2(n[k].cross(n[l]).norm(), n[k].dot(n[l]));
+  return 180.0 - between_normals * (180.0 / kPi);
+}
+
+}  // namespace
+
+std::array<double, 6> tet_dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   std::array<double, 6> angles{};
-  for (const auto& x : n) {
-    if (x.squaredNorm() == 0) {  // a face of zero area: angles undefined, report the extremes
-      angles.fill(90.0);
-      angles[0] = 0.0;
-      angles[5] = 180.0;
-      return angles;
-    }
+  Vec3 n[4];
+  if (!face_normals(a, b, c, d, n)) {  // a face of zero area: angles undefined, report the extremes
+    angles.fill(90.0);
+    angles[0] = 0.0;
+    angles[5] = 180.0;
+    return angles;
   }
-  for (int e = 0; e < 6; ++e) {
-    // The edge (i,j) is shared by the faces opposite the two other vertices k and l.
-    const int i = kTetEdge[e][0], j = kTetEdge[e][1];
-    int other[2], m = 0;
-    for (int v = 0; v < 4; ++v) if (v != i && v != j) other[m++] = v;
-    const Vec3& nk = n[other[0]];
-    const Vec3& nl = n[other[1]];
-    // atan2 is accurate near 0 and 180 degrees, where acos of a dot product is not.
-    const double between_normals = std::atan2(nk.cross(nl).norm(), nk.dot(nl));
-    angles[e] = 180.0 - between_normals * (180.0 / kPi);
-  }
+  for (int e = 0; e < 6; ++e) angles[e] = dihedral_at_edge_deg(n, e);
   return angles;
+}
+
+double tet_min_dihedral_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  Vec3 n[4];
+  if (!face_normals(a, b, c, d, n)) return 0.0;
+  // The smallest dihedral angle is at the edge whose two normals point most apart (least cosine).
+  // The cosines decide which edges to measure; every edge within 1e-9 of the least is measured with
+  // atan2, which covers the cosines' rounding (1e-16) and their flatness near 180 degrees, so the
+  // result is the minimum of all six atan2 angles, with one or two atan2 calls instead of six.
+  double cosine[6], least = 2;
+  double inverse_norm[4];
+  for (int f = 0; f < 4; ++f) inverse_norm[f] = 1.0 / n[f].norm();
+  for (int e = 0; e < 6; ++e) {
+    const auto [k, l] = faces_at_edge(e);
+    cosine[e] = n[k].dot(n[l]) * inverse_norm[k] * inverse_norm[l];
+    if (std::isnan(cosine[e])) return cosine[e];  // as the six-angle minimum of a NaN tet
+    least = std::min(least, cosine[e]);
+  }
+  double smallest = 180.0;
+  for (int e = 0; e < 6; ++e)
+    if (cosine[e] <= least + 1e-9) smallest = std::min(smallest, dihedral_at_edge_deg(n, e));
+  return smallest;
 }
 
 double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {

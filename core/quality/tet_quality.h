@@ -35,6 +35,9 @@ double tet_signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
 double tet_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 // Dihedral angle at each edge, in the order of kTetEdge (01, 02, 03, 12, 13, 23), in degrees.
 std::array<double, 6> tet_dihedral_angles_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+// The smallest of those six angles (bit for bit), computed with one or two atan2 calls instead of
+// six: for the scans over every tet (per-iteration metrics, projection floors). 0 for a flat face.
+double tet_min_dihedral_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 double tet_mean_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 // The same from a tet's signed volume and sum of squared edge lengths, for callers that have both.

@@ -81,7 +81,7 @@ namespace {
 bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double threshold) {
   for (int t : star) {
     const Tet& q = mesh.tets[t];
-    if (tet_mean_ratio(mesh.positions[q[0]], mesh.positions[q[1]], mesh.positions[q[2]], mesh.positions[q[3]]) < threshold)
+    if (tet_mean_ratio_below(mesh.positions[q[0]], mesh.positions[q[1]], mesh.positions[q[2]], mesh.positions[q[3]], threshold))
       return false;
   }
   return true;
