@@ -421,6 +421,12 @@ TEST_CASE("malformed configs: exit 2 and one line naming the config or the key, 
   refused_file("unknown_smoother.json", R"({"smoother": {"name": 3}})", "smoother", "");
   refused_file("toward_without_freeze.json", R"({"advance": {"toward_target_after_stalled": 2}})",
                "advance.toward_target_after_stalled", "must be below advance.freeze_after_stalled_iterations (0)");
+  refused_file("retry_not_array.json", R"({"retry_on_stall": {"advance": {}}})", "retry_on_stall", "expected a JSON array");
+  refused_file("retry_not_object.json", R"({"retry_on_stall": [3]})", "retry_on_stall[0]", "expected a JSON object");
+  refused_file("retry_of_setup.json", R"({"retry_on_stall": [{}, {"target_edge_length": 0.01}]})",
+               "retry_on_stall[1].target_edge_length", "a retry may change only advance, start_shape, smoother and refinement");
+  refused_file("retry_bad_value.json", R"({"retry_on_stall": [{"advance": {"speed_factor": 7}}]})",
+               "retry_on_stall[0]: advance.speed_factor", "is not in [0.001, 1]");
   refused_file("toward_after_freeze.json",
                R"({"advance": {"toward_target_after_stalled": 5, "freeze_after_stalled_iterations": 5}})",
                "advance.toward_target_after_stalled", "must be below advance.freeze_after_stalled_iterations (5)");

@@ -71,6 +71,13 @@ nlohmann::json JsonOptions::object(const std::string& key) {
   return *v;
 }
 
+nlohmann::json JsonOptions::array(const std::string& key) {
+  const auto* v = find(key);
+  if (!v) return nlohmann::json::array();
+  if (!v->is_array()) throw InputError(where(key) + ": expected a JSON array");
+  return *v;
+}
+
 void JsonOptions::finish() const {
   for (auto it = object_.begin(); it != object_.end(); ++it)
     if (!read_.count(it.key())) throw InputError(where(it.key()) + ": unknown key");

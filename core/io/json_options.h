@@ -22,6 +22,8 @@ class JsonOptions {
   std::string string(const std::string& key, const std::string& fallback);
   // A nested object (empty object if absent); mark it read.
   nlohmann::json object(const std::string& key);
+  // A nested array (empty array if absent); mark it read.
+  nlohmann::json array(const std::string& key);
   bool has(const std::string& key) const { return object_.contains(key); }
   // Throws InputError if any key was never read.
   void finish() const;

@@ -66,6 +66,15 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.ear_merge_min_sj = adv.number("ear_merge_min_sj", c.ear_merge_min_sj, 0.0, 1.0);
   adv.finish();
 
+  for (const nlohmann::json& patch : in.array("retry_on_stall")) {
+    const std::string where = "retry_on_stall[" + std::to_string(c.retry_on_stall.size()) + "]";
+    if (!patch.is_object()) throw InputError(where + ": expected a JSON object (a patch of the config)");
+    for (auto it = patch.begin(); it != patch.end(); ++it)
+      if (it.key() != "advance" && it.key() != "start_shape" && it.key() != "smoother" && it.key() != "refinement")
+        throw InputError(where + "." + it.key() + ": a retry may change only advance, start_shape, smoother and refinement");
+    c.retry_on_stall.push_back(patch);
+  }
+
   JsonOptions lim(in.object("limits"), "limits");
   c.max_iterations = lim.integer("max_iterations", c.max_iterations, 1, 1000000);
   c.timeout_seconds = lim.number("timeout_seconds", c.timeout_seconds, 0, 1e7);
@@ -73,7 +82,30 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.threads = lim.integer("threads", c.threads, 0, 1024);
   lim.finish();
   in.finish();
+  for (size_t k = 0; k < c.retry_on_stall.size(); ++k) {  // each retry's config must parse too, now
+    try {
+      patched_mesh_config(c, c.retry_on_stall[k]);
+    } catch (const InputError& e) {
+      throw InputError("retry_on_stall[" + std::to_string(k) + "]: " + e.what());
+    }
+  }
   return c;
+}
+
+MeshConfig patched_mesh_config(const MeshConfig& base, const nlohmann::json& patch) {
+  nlohmann::json merged = base.resolved();
+  merged.erase("retry_on_stall");  // a retry does not retry again
+  nlohmann::json rest = patch;
+  // A strategy of another name replaces the section: one strategy's options are unknown to another.
+  for (const char* family : {"start_shape", "smoother", "refinement"}) {
+    if (rest.contains(family) && rest[family].is_object() && rest[family].contains("name") &&
+        rest[family]["name"] != merged[family]["name"]) {
+      merged[family] = rest[family];
+      rest.erase(family);
+    }
+  }
+  merged.merge_patch(rest);
+  return parse_mesh_config(merged);
 }
 
 nlohmann::json MeshConfig::resolved() const {
@@ -111,6 +143,7 @@ nlohmann::json MeshConfig::resolved() const {
                    {"ear_closing_min_sj", ear_closing_min_sj}, {"ear_merge_min_sj", ear_merge_min_sj}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
+      {"retry_on_stall", retry_on_stall},
   };
 }
 

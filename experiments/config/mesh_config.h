@@ -50,12 +50,21 @@ struct MeshConfig {
   long long max_tets = 0;      // 0: none
   int threads = 0;             // 0: all cores
 
+  // A run that stalls (vertices frozen short of T) is run again from the start with each of these
+  // patches in turn (JSON merge patches of the config; only the advance, start_shape, smoother and
+  // refinement sections, which do not change T's distance field, queries, seed or sizing), until one
+  // converges. Why: where the front stalls depends chaotically on every setting (each variant stalls
+  // on a different ~15% of the models), so a second path usually gets through. Empty: no retry.
+  std::vector<nlohmann::json> retry_on_stall;
   // The config with every default filled in, as written beside the output.
   nlohmann::json resolved() const;
 };
 
 // Strict parse; `source` names the config in messages.
 MeshConfig parse_mesh_config(const nlohmann::json& json);
+// The config a retry runs: `base` with the JSON merge patch applied, except that a strategy section
+// naming another strategy replaces the base's section (patches are checked at parse).
+MeshConfig patched_mesh_config(const MeshConfig& base, const nlohmann::json& patch);
 
 // Reads a JSON file (InputError naming the file on a parse error).
 nlohmann::json load_json_file(const std::string& path);

@@ -74,6 +74,13 @@ def read_metrics(path):
     return rows
 
 
+def kept_attempt_rows(rows, summary):
+    """The rows of the attempt the run kept: a stalled run's retries (retry_on_stall) start again at
+    iteration 1, their rows marked "attempt" (none on the first attempt's)."""
+    kept = (summary or {}).get("kept_attempt", 0)
+    return [r for r in rows if r.get("attempt", 0) == kept]
+
+
 def label_of(overrides):
     if not overrides:
         return "(base)"
@@ -106,7 +113,7 @@ def read_cells(results):
             "status": status,
             "run": run,
             "summary": summary,
-            "metrics": read_metrics(os.path.join(folder, "metrics.jsonl")),
+            "metrics": kept_attempt_rows(read_metrics(os.path.join(folder, "metrics.jsonl")), summary),
             "mesh": os.path.join(folder, "mesh.mesh"),
         })
     # Labels name only what tells cells apart; with a single combination, all of its overrides.

@@ -20,6 +20,7 @@
 #include "core/geometry/exact_rescale.h"
 #include "core/validate/target_surface.h"
 #include "experiments/run/iteration_metrics.h"
+#include "experiments/run/retry_policy.h"
 #include "strategies/registry.h"
 #include "strategies/target/seed.h"
 
@@ -43,13 +44,17 @@ class RunObserver : public IterationObserver {
       : out_(metrics_path, std::ios::trunc), target_(target), options_(options) {
     if (!out_) throw file_error(metrics_path, "cannot open for writing");
   }
+  // Rows of a retry carry "attempt" (1, 2, ...); the first attempt's rows have no such key.
+  void begin_attempt(int attempt) { attempt_ = attempt; }
   bool on_iteration(const IterationReport& report, const TetMesh& mesh) override {
-    const nlohmann::json row = iteration_metrics(report, mesh, target_);
+    nlohmann::json row = iteration_metrics(report, mesh, target_);
+    if (attempt_ > 0) row["attempt"] = attempt_;
     out_ << row.dump() << '\n';
     out_.flush();
     last_ = row;
     if (!options_.quiet && options_.progress) {
       std::ostream& p = *options_.progress;
+      if (attempt_ > 0) p << "retry " << attempt_ << ": ";
       p << "iter " << std::setw(4) << report.iteration << "  active " << report.active_vertices << "/"
         << report.boundary_vertices << "  fronts " << report.fronts << "  fill " << std::fixed
         << std::setprecision(1) << 100.0 * row["fill_fraction"].get<double>() << "%  tets " << row["tets"]
@@ -66,13 +71,58 @@ class RunObserver : public IterationObserver {
   TargetFacts target_;
   MeshRunOptions options_;
   nlohmann::json last_;
+  int attempt_ = 0;
 };
+
+// One attempt of the loop, for the summary: the patch it ran with and how it ended.
+nlohmann::json attempt_json(const nlohmann::json& patch, const AdvanceResult& r) {
+  return {{"patch", patch}, {"converged", r.converged}, {"stop_reason", r.stop_reason},
+          {"iterations", r.iterations}, {"loop_seconds", r.seconds}};
+}
 
 nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
   nlohmann::json out = nlohmann::json::array();
   for (const StageQuality& s : stages)
     out.push_back({{"stage", s.stage}, {"min_sj", s.min_scaled_jacobian}, {"min_dihedral_deg", s.min_dihedral_deg}});
   return out;
+}
+
+// The loop's options from the config, with l, d and the field's tolerance in T's units.
+AdvanceOptions advance_options(const MeshConfig& config, double l, double d, double field_tolerance) {
+  AdvanceOptions o;
+  o.target_edge_length = l;
+  o.inactive_threshold = d;
+  o.field_tolerance = field_tolerance;
+  o.speed_factor = config.speed_factor;
+  o.max_step = config.max_step * l;
+  o.max_step_local = config.max_step_local;
+  o.max_iterations = config.max_iterations;
+  o.timeout_seconds = config.timeout_seconds;
+  o.max_tets = config.max_tets;
+  o.smoothing_after_advance = config.smoothing_after_advance;
+  o.smoothing_after_refine = config.smoothing_after_refine;
+  o.project_at_end = config.project_at_end;
+  o.final_quality_passes = config.final_quality_passes;
+  o.needle_collapse_angle_deg = config.needle_collapse_angle;
+  o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
+  o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
+  o.split_far_faces = config.split_far_faces;
+  o.projection_min_scaled_jacobian = config.projection_min_sj;
+  o.final_peel_below_sj = config.final_peel_below_sj;
+  o.relax_worst_tets = config.relax_worst_tets;
+  o.collapse_stragglers = config.collapse_stragglers;
+  o.final_edge_removal = config.final_edge_removal;
+  o.relax_stragglers = config.relax_stragglers;
+  o.ear_closing.max_angle_deg = config.ear_closing_angle;
+  o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
+  o.ear_closing.merge_min_scaled_jacobian = config.ear_merge_min_sj;
+  o.guard.max_bisections = config.max_bisections;
+  o.advance_min_scaled_jacobian = config.advance_min_sj;
+  o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
+  o.toward_target_after_stalled_iterations = config.toward_target_after_stalled;
+  o.reactivation_factor = config.reactivation_factor;
+  o.blocked_refinement_levels = config.blocked_refinement_levels;
+  return o;
 }
 
 }  // namespace
@@ -121,40 +171,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  AdvanceOptions o;
-  o.target_edge_length = l;
-  o.inactive_threshold = d;
   // The sampled field is trilinear over voxels: trust it only beyond a voxel diagonal of the threshold.
-  o.field_tolerance = std::sqrt(3.0) * field.resolved.value("voxel_size", 0.0) * diagonal;
-  o.speed_factor = config.speed_factor;
-  o.max_step = config.max_step * l;
-  o.max_step_local = config.max_step_local;
-  o.max_iterations = config.max_iterations;
-  o.timeout_seconds = config.timeout_seconds;
-  o.max_tets = config.max_tets;
-  o.smoothing_after_advance = config.smoothing_after_advance;
-  o.smoothing_after_refine = config.smoothing_after_refine;
-  o.project_at_end = config.project_at_end;
-  o.final_quality_passes = config.final_quality_passes;
-  o.needle_collapse_angle_deg = config.needle_collapse_angle;
-  o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
-  o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
-  o.split_far_faces = config.split_far_faces;
-  o.projection_min_scaled_jacobian = config.projection_min_sj;
-  o.final_peel_below_sj = config.final_peel_below_sj;
-  o.relax_worst_tets = config.relax_worst_tets;
-  o.collapse_stragglers = config.collapse_stragglers;
-  o.final_edge_removal = config.final_edge_removal;
-  o.relax_stragglers = config.relax_stragglers;
-  o.ear_closing.max_angle_deg = config.ear_closing_angle;
-  o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
-  o.ear_closing.merge_min_scaled_jacobian = config.ear_merge_min_sj;
-  o.guard.max_bisections = config.max_bisections;
-  o.advance_min_scaled_jacobian = config.advance_min_sj;
-  o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
-  o.toward_target_after_stalled_iterations = config.toward_target_after_stalled;
-  o.reactivation_factor = config.reactivation_factor;
-  o.blocked_refinement_levels = config.blocked_refinement_levels;
+  const double field_tolerance = std::sqrt(3.0) * field.resolved.value("voxel_size", 0.0) * diagonal;
+  AdvanceOptions o = advance_options(config, l, d, field_tolerance);
 
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);
@@ -162,6 +181,30 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                          *start.strategy, *refinement.strategy, *smoother.strategy, seed.point, seed.distance,
                          sizing.strategy.get()};
   AdvanceResult result = advance_volumes(in, o, &observer);
+  nlohmann::json attempts = nlohmann::json::array();
+  attempts.push_back(attempt_json(nlohmann::json::object(), result));
+  int kept = 0;
+  for (size_t k = 0; k < config.retry_on_stall.size() && is_stalled(result); ++k) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (config.timeout_seconds > 0 && elapsed >= config.timeout_seconds) break;  // the limit is the whole run's
+    const nlohmann::json& patch = config.retry_on_stall[k];
+    say("advol mesh: stalled (" + result.stop_reason + "); retry " + std::to_string(k + 1) + " from the start with " + patch.dump());
+    const MeshConfig variant = patched_mesh_config(config, patch);
+    AdvanceOptions retry_options = advance_options(variant, l, d, field_tolerance);
+    if (config.timeout_seconds > 0) retry_options.timeout_seconds = config.timeout_seconds - elapsed;
+    auto retry_start = make_start_shape(variant.start_shape);
+    auto retry_refinement = make_refinement(variant.refinement);
+    auto retry_smoother = make_smoother(variant.smoother);
+    const AdvanceInputs retry_in{target, target_tree, in.queries, *retry_start.strategy, *retry_refinement.strategy,
+                                 *retry_smoother.strategy, seed.point, seed.distance, sizing.strategy.get()};
+    observer.begin_attempt(static_cast<int>(k + 1));
+    AdvanceResult retry = advance_volumes(retry_in, retry_options, &observer);
+    attempts.push_back(attempt_json(patch, retry));
+    if (better_attempt(retry, result)) {
+      result = std::move(retry);
+      kept = static_cast<int>(k + 1);
+    }
+  }
 
   // The result must be valid by construction; check it anyway and never write an invalid mesh.
   const InvariantReport inv = result.mesh.check_invariants();
@@ -233,6 +276,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                                {"refused_intersection", result.straggler_collapses.refused_intersection}}},
       {"frozen_pulls", {{"accepted", result.frozen_pulls.accepted}, {"bisected", result.frozen_pulls.bisected},
                         {"undone", result.frozen_pulls.undone}}},
+      {"attempts", attempts},
+      {"kept_attempt", kept},
   };
   // Exact, so the checks above hold for the written coordinates too.
   if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))

@@ -1,0 +1,94 @@
+// Retrying a stalled run (MeshConfig::retry_on_stall): the patched configs, which attempt is kept,
+// and an end-to-end run whose first attempt stalls.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/io/tet_mesh_reader.h"
+#include "experiments/config/default_config.h"
+#include "experiments/config/mesh_config.h"
+#include "experiments/run/retry_policy.h"
+#include "test_support.h"
+
+using namespace advol;
+
+TEST_CASE("a retry's patch merges into the config, and a patch naming another strategy replaces its section", "[config]") {
+  const MeshConfig base = parse_mesh_config(nlohmann::json::parse(R"({
+    "start_shape": {"name": "icosphere", "level": 2},
+    "advance": {"freeze_after_stalled_iterations": 5, "speed_factor": 0.4},
+    "retry_on_stall": [{"advance": {"toward_target_after_stalled": 2}},
+                       {"start_shape": {"name": "single_tet", "scale": 0.5}}]})"));
+  REQUIRE(base.retry_on_stall.size() == 2);
+  const MeshConfig toward = patched_mesh_config(base, base.retry_on_stall[0]);
+  CHECK(toward.toward_target_after_stalled == 2);
+  CHECK(toward.speed_factor == 0.4);  // the rest of the section stays
+  CHECK(toward.start_shape["name"] == "icosphere");
+  CHECK(toward.retry_on_stall.empty());  // a retry does not retry again
+  const MeshConfig single = patched_mesh_config(base, base.retry_on_stall[1]);
+  CHECK(single.start_shape == nlohmann::json({{"name", "single_tet"}, {"scale", 0.5}}));  // no icosphere "level"
+  CHECK(single.toward_target_after_stalled == 0);
+  // The resolved config keeps the patches, so the written config reruns the same retries.
+  CHECK(parse_mesh_config(base.resolved()).retry_on_stall == base.retry_on_stall);
+  // The default config's retries parse against it.
+  const MeshConfig defaults = parse_mesh_config(default_mesh_config_json());
+  CHECK(defaults.retry_on_stall.size() == 2);
+  for (const auto& patch : defaults.retry_on_stall) CHECK_NOTHROW(patched_mesh_config(defaults, patch));
+}
+
+TEST_CASE("a converged attempt is kept over a stalled one, and of stalled ones the one with less left away from T", "[config]") {
+  AdvanceResult stalled_far, stalled_near, converged, capped;
+  stalled_far.left_away_from_target = 4;
+  stalled_far.faces_away_from_target = 9;
+  stalled_near.faces_away_from_target = 2;
+  converged.converged = true;
+  capped.stop_reason = "iteration cap";
+  CHECK(is_stalled(stalled_far));
+  CHECK(is_stalled(stalled_near));
+  CHECK_FALSE(is_stalled(converged));
+  CHECK_FALSE(is_stalled(capped));  // a limit is not retried: the retry would meet it again
+  CHECK(better_attempt(converged, stalled_near));
+  CHECK_FALSE(better_attempt(stalled_near, converged));
+  CHECK(better_attempt(stalled_near, stalled_far));
+  CHECK_FALSE(better_attempt(stalled_far, stalled_near));
+  CHECK_FALSE(better_attempt(stalled_near, stalled_near));  // a tie keeps the earlier attempt
+  CHECK_FALSE(better_attempt(converged, converged));
+}
+
+TEST_CASE("a run whose first attempt stalls runs its retries and keeps the best, recorded in summary and metrics", "[mesh]") {
+  // angel1 at l = 4%: the default's first attempt stalls on this build (4 vertices away from T).
+  test::TempDir dir;
+  const std::string out = dir.file("angel1.mesh");
+  const int code = test::run_advol("mesh '" + test::mesh_path("thesis_extra/angel1.obj") + "' -o '" + out +
+                                   "' --set target_edge_length=0.04 --quiet", dir.file("log.txt"));
+  REQUIRE((code == 0 || code == 3));
+  std::ifstream summary_file(dir.file("angel1.summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  const nlohmann::json& attempts = summary["attempts"];
+  REQUIRE(attempts.size() >= 1);
+  CHECK(attempts[0]["patch"] == nlohmann::json::object());
+  const int kept = summary["kept_attempt"].get<int>();
+  REQUIRE(kept < static_cast<int>(attempts.size()));
+  CHECK(summary["converged"] == attempts[kept]["converged"]);
+  CHECK(summary["stop_reason"] == attempts[kept]["stop_reason"]);
+  CHECK(summary["iterations"] == attempts[kept]["iterations"]);
+  CHECK((code == 0) == summary["converged"].get<bool>());
+  // Attempts stop at the first that converges, and only a stalled attempt is followed by another.
+  for (size_t k = 0; k + 1 < attempts.size(); ++k) {
+    CHECK_FALSE(attempts[k]["converged"].get<bool>());
+    CHECK(attempts[k]["stop_reason"].get<std::string>().rfind("stalled", 0) == 0);
+  }
+  // Each attempt's rows are in the metrics: a retry's carry its number.
+  std::ifstream metrics(dir.file("angel1.metrics.jsonl"));
+  std::vector<int> rows(attempts.size(), 0);
+  for (std::string line; std::getline(metrics, line);) {
+    const nlohmann::json row = nlohmann::json::parse(line);
+    const int attempt = row.value("attempt", 0);
+    REQUIRE(attempt < static_cast<int>(rows.size()));
+    ++rows[attempt];
+  }
+  for (size_t k = 0; k < attempts.size(); ++k) CHECK(rows[k] == attempts[k]["iterations"].get<int>());
+  CHECK(read_tet_mesh(out).check_invariants().ok);
+  WARN("angel1 at 4%: " << attempts.size() << " attempts, kept " << kept << ": " << summary["stop_reason"]);
+  CHECK(attempts.size() >= 2);  // the first attempt stalled (see above), so at least one retry ran
+}
