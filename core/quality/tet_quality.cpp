@@ -56,17 +56,10 @@ bool face_normals(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, Ve
   return true;
 }
 
-// The two faces that share edge e of kTetEdge: those opposite its two other vertices.
-std::array<int, 2> faces_at_edge(int e) {
-  const int i = kTetEdge[e][0], j = kTetEdge[e][1];
-  std::array<int, 2> other{};
-  int m = 0;
-  for (int v = 0; v < 4; ++v) if (v != i && v != j) other[m++] = v;
-  return other;
-}
-
+// The two faces that share edge e of kTetEdge are those opposite its two other vertices, which are
+// the opposite edge kTetEdge[5 - e] (01-23, 02-13, 03-12).
 double dihedral_at_edge_deg(const Vec3 (&n)[4], int e) {
-  const auto [k, l] = faces_at_edge(e);
+  const auto [k, l] = kTetEdge[5 - e];
   // atan2 is accurate near 0 and 180 degrees, where acos of a dot product is not.
   const double between_normals = std::atan2(n[k].cross(n[l]).norm(), n[k].dot(n[l]));
   return 180.0 - between_normals * (180.0 / kPi);
@@ -98,7 +91,7 @@ double tet_min_dihedral_deg(const Vec3& a, const Vec3& b, const Vec3& c, const V
   double inverse_norm[4];
   for (int f = 0; f < 4; ++f) inverse_norm[f] = 1.0 / n[f].norm();
   for (int e = 0; e < 6; ++e) {
-    const auto [k, l] = faces_at_edge(e);
+    const auto [k, l] = kTetEdge[5 - e];
     cosine[e] = n[k].dot(n[l]) * inverse_norm[k] * inverse_norm[l];
     if (std::isnan(cosine[e])) return cosine[e];  // as the six-angle minimum of a NaN tet
     least = std::min(least, cosine[e]);

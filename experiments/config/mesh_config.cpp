@@ -1,6 +1,8 @@
 #include "experiments/config/mesh_config.h"
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/io/json_options.h"
@@ -8,6 +10,15 @@
 
 namespace advol {
 namespace {
+
+// What a retry's patch may change: the loop's sections ("advance" and these strategies), not what
+// T's distance field, queries, seed and sizing are built from (run_mesh builds those once).
+constexpr const char* kRetryStrategies[] = {"start_shape", "smoother", "refinement"};
+
+bool retry_may_change(const std::string& section) {
+  return section == "advance" ||
+         std::find(std::begin(kRetryStrategies), std::end(kRetryStrategies), section) != std::end(kRetryStrategies);
+}
 
 nlohmann::json strategy_spec(JsonOptions& in, const std::string& family, const nlohmann::json& fallback) {
   nlohmann::json spec = in.object(family);  // {} when absent
@@ -70,7 +81,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
     const std::string where = "retry_on_stall[" + std::to_string(c.retry_on_stall.size()) + "]";
     if (!patch.is_object()) throw InputError(where + ": expected a JSON object (a patch of the config)");
     for (auto it = patch.begin(); it != patch.end(); ++it)
-      if (it.key() != "advance" && it.key() != "start_shape" && it.key() != "smoother" && it.key() != "refinement")
+      if (!retry_may_change(it.key()))
         throw InputError(where + "." + it.key() + ": a retry may change only advance, start_shape, smoother and refinement");
     c.retry_on_stall.push_back(patch);
   }
@@ -97,7 +108,7 @@ MeshConfig patched_mesh_config(const MeshConfig& base, const nlohmann::json& pat
   merged.erase("retry_on_stall");  // a retry does not retry again
   nlohmann::json rest = patch;
   // A strategy of another name replaces the section: one strategy's options are unknown to another.
-  for (const char* family : {"start_shape", "smoother", "refinement"}) {
+  for (const char* family : kRetryStrategies) {
     if (rest.contains(family) && rest[family].is_object() && rest[family].contains("name") &&
         rest[family]["name"] != merged[family]["name"]) {
       merged[family] = rest[family];

@@ -87,7 +87,8 @@ nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
   return out;
 }
 
-// The loop's options from the config, with l, d and the field's tolerance in T's units.
+// The loop's options from the config, with l, d and the field's tolerance in T's units; the
+// timeout is the caller's (a retry gets what the run has left).
 AdvanceOptions advance_options(const MeshConfig& config, double l, double d, double field_tolerance) {
   AdvanceOptions o;
   o.target_edge_length = l;
@@ -97,7 +98,6 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.max_step = config.max_step * l;
   o.max_step_local = config.max_step_local;
   o.max_iterations = config.max_iterations;
-  o.timeout_seconds = config.timeout_seconds;
   o.max_tets = config.max_tets;
   o.smoothing_after_advance = config.smoothing_after_advance;
   o.smoothing_after_refine = config.smoothing_after_refine;
@@ -164,23 +164,27 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   auto field = make_distance_field(config.distance_field, target);
   const ExactTargetQueries exact = make_target_queries(config.target_queries, target);
   const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
-  auto start = make_start_shape(config.start_shape);
-  auto refinement = make_refinement(config.refinement);
-  auto smoother = make_smoother(config.smoother);
   const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
   // The sampled field is trilinear over voxels: trust it only beyond a voxel diagonal of the threshold.
   const double field_tolerance = std::sqrt(3.0) * field.resolved.value("voxel_size", 0.0) * diagonal;
-  AdvanceOptions o = advance_options(config, l, d, field_tolerance);
-
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);
-  const AdvanceInputs in{target, target_tree, TargetQueries{*field.strategy, *exact.closest, *exact.rays},
-                         *start.strategy, *refinement.strategy, *smoother.strategy, seed.point, seed.distance,
-                         sizing.strategy.get()};
-  AdvanceResult result = advance_volumes(in, o, &observer);
+  const TargetQueries queries{*field.strategy, *exact.closest, *exact.rays};
+  // One attempt of the loop, from a fresh start shape, with `variant`'s strategies and options.
+  auto run_attempt = [&](const MeshConfig& variant, double timeout_seconds) {
+    auto start = make_start_shape(variant.start_shape);
+    auto refinement = make_refinement(variant.refinement);
+    auto smoother = make_smoother(variant.smoother);
+    AdvanceOptions o = advance_options(variant, l, d, field_tolerance);
+    o.timeout_seconds = timeout_seconds;
+    const AdvanceInputs in{target, target_tree, queries, *start.strategy, *refinement.strategy, *smoother.strategy,
+                           seed.point, seed.distance, sizing.strategy.get()};
+    return advance_volumes(in, o, &observer);
+  };
+  AdvanceResult result = run_attempt(config, config.timeout_seconds);
   nlohmann::json attempts = nlohmann::json::array();
   attempts.push_back(attempt_json(nlohmann::json::object(), result));
   int kept = 0;
@@ -189,16 +193,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     if (config.timeout_seconds > 0 && elapsed >= config.timeout_seconds) break;  // the limit is the whole run's
     const nlohmann::json& patch = config.retry_on_stall[k];
     say("advol mesh: stalled (" + result.stop_reason + "); retry " + std::to_string(k + 1) + " from the start with " + patch.dump());
-    const MeshConfig variant = patched_mesh_config(config, patch);
-    AdvanceOptions retry_options = advance_options(variant, l, d, field_tolerance);
-    if (config.timeout_seconds > 0) retry_options.timeout_seconds = config.timeout_seconds - elapsed;
-    auto retry_start = make_start_shape(variant.start_shape);
-    auto retry_refinement = make_refinement(variant.refinement);
-    auto retry_smoother = make_smoother(variant.smoother);
-    const AdvanceInputs retry_in{target, target_tree, in.queries, *retry_start.strategy, *retry_refinement.strategy,
-                                 *retry_smoother.strategy, seed.point, seed.distance, sizing.strategy.get()};
     observer.begin_attempt(static_cast<int>(k + 1));
-    AdvanceResult retry = advance_volumes(retry_in, retry_options, &observer);
+    AdvanceResult retry = run_attempt(patched_mesh_config(config, patch),
+                                      config.timeout_seconds > 0 ? config.timeout_seconds - elapsed : 0.0);
     attempts.push_back(attempt_json(patch, retry));
     if (better_attempt(retry, result)) {
       result = std::move(retry);
