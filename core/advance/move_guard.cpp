@@ -144,15 +144,31 @@ bool boundary_triangles_clash(const Tri& a, const Tri& b, const Box3& a_box, Pos
 
 bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
   auto pos = [&](int u) -> const Vec3& { return u == v ? p : mesh_.positions[u]; };
-  for (const int* f = boundary_.umbrella_begin(v); f != boundary_.umbrella_end(v); ++f) {
-    const Tri& a = boundary_.face(*f);
-    Box3 box;
-    for (int u : a) box.extend(pos(u));
-    const bool clear = boundary_.for_each_face_near(
-        box, [&](int g) { return g == *f || !boundary_triangles_clash(a, boundary_.face(g), box, pos); });
-    if (!clear) return false;
+  // One grid query for the whole umbrella (with v at p) instead of one per face, each pair of its
+  // own faces tested once, and a face elsewhere tested only against the umbrella faces whose box it
+  // meets: the same tests as face by face (disjoint closed boxes cannot hold touching triangles),
+  // the hottest check of the smoothing passes.
+  const int* begin = boundary_.umbrella_begin(v);
+  const int n = static_cast<int>(boundary_.umbrella_end(v) - begin);
+  umbrella_boxes_.assign(n, Box3());
+  Box3 all;
+  for (int i = 0; i < n; ++i) {
+    for (int u : boundary_.face(begin[i])) umbrella_boxes_[i].extend(pos(u));
+    all.extend(umbrella_boxes_[i]);
   }
-  return true;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (boundary_triangles_clash(boundary_.face(begin[i]), boundary_.face(begin[j]), umbrella_boxes_[i], pos)) return false;
+  return boundary_.for_each_face_near(all, [&](int g) {
+    const Tri& b = boundary_.face(g);
+    if (b[0] == v || b[1] == v || b[2] == v) return true;  // a face of the umbrella: tested above
+    Box3 b_box;
+    for (int u : b) b_box.extend(mesh_.positions[u]);
+    for (int i = 0; i < n; ++i)
+      if (umbrella_boxes_[i].overlaps(b_box) && boundary_triangles_clash(boundary_.face(begin[i]), b, umbrella_boxes_[i], pos))
+        return false;
+    return true;
+  });
 }
 
 bool MoveGuard::replacement_keeps_boundary_embedded(const std::vector<int>& removed,

@@ -81,6 +81,7 @@ class MoveGuard {
   BoundaryIndex boundary_;
   mutable Refusals refusals_;
   mutable double check_seconds_ = 0;
+  mutable std::vector<Box3> umbrella_boxes_;  // scratch of umbrella_avoids_boundary (no allocation per call)
 };
 
 // Boxes of a triangle mesh's faces, for an AabbTree over them.
