@@ -44,6 +44,24 @@ double planned_worst(const TetMesh& m, const CollapsePlan& plan, int keep, const
   return worst;
 }
 
+// Whether collapsing `remove` into `keep` would leave an edge longer than its bound: planned_worst's
+// length rule (edges from keep to the vertices of remove's star outside the edge's shell), checked
+// before the plan, whose orientation tests cost more. Most candidates fail it (sphere, l = 2%: two
+// thirds of the refusals).
+bool collapse_too_long(const TetMesh& m, int keep, int remove, const EdgeSizing& max_length, std::vector<int>& star) {
+  m.vertex_star(remove, star);
+  for (int t : star) {
+    const Tet& q = m.tets[t];
+    if (std::find(q.begin(), q.end(), keep) != q.end()) continue;  // in the shell: vanishes
+    for (int u : q) {
+      if (u == remove) continue;
+      const double bound = max_length.at(u, keep);
+      if ((m.positions[u] - m.positions[keep]).squaredNorm() > bound * bound) return true;
+    }
+  }
+  return false;
+}
+
 double replaced_worst(const TetMesh& m, const CollapsePlan& plan) {
   double worst = 1;
   for (int t : plan.old_tets) worst = std::min(worst, mean_ratio(m, m.tets[t]));
@@ -112,6 +130,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
   TouchClock clock(mesh.num_vertices());
   struct Refused { std::uint64_t when; long long ShortEdgeCollapseStats::*counter; };
   std::unordered_map<std::uint64_t, Refused> refused;
+  std::vector<int> star;  // scratch of collapse_too_long
   for (int pass = 0; pass < o.max_passes; ++pass) {
     const std::vector<ShortEdge> candidates = short_edges(mesh, min_length);
     if (candidates.empty()) break;
@@ -142,6 +161,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       OpRefusal last_refusal = OpRefusal::kNone;
       bool too_long = false;
       for (const auto& d : directions) {
+        if (collapse_too_long(mesh, d[0], d[1], max_length, star)) { too_long = true; continue; }
         CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0});
         if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
         const double worst = planned_worst(mesh, plan, d[0], max_length);
