@@ -630,14 +630,26 @@ TEST_CASE("longest-edge bisection of part of a ball keeps it valid and never len
   CHECK(longest_edge_bisection(n, l, none).splits == 0);
 }
 
-TEST_CASE("tets_around_edge counts an edge's shell by walking neighbours, and says when it is open", "[ops]") {
+TEST_CASE("walk_edge_ring finds an edge's ring by walking neighbours: edge_ring's cycle from the tet it starts at", "[ops]") {
   const TetMesh closed = test::octahedron_four_tets();  // four tets around the interior axis 0-1
+  const EdgeRing canonical = edge_ring(closed, 0, 1);
+  REQUIRE(canonical.ok);
+  REQUIRE(canonical.closed);
   for (int t = 0; t < closed.tet_slots(); ++t) {
-    CHECK(tets_around_edge(closed, t, 0, 1, 10) == 4);
-    CHECK(tets_around_edge(closed, t, 0, 1, 3) == 4);  // limit 3 passed: stops at limit + 1
+    const EdgeRing w = walk_edge_ring(closed, t, 0, 1, 10);
+    CHECK(w.closed);
+    REQUIRE(w.tets.size() == 4);
+    CHECK(w.tets.front() == t);
+    // The same cycle in the same direction: a rotation of edge_ring's tets and ring.
+    const auto at = std::find(canonical.tets.begin(), canonical.tets.end(), t) - canonical.tets.begin();
+    for (size_t k = 0; k < 4; ++k) {
+      CHECK(w.tets[k] == canonical.tets[(at + k) % 4]);
+      CHECK(w.ring[k] == canonical.ring[(at + k) % 4]);
+    }
+    CHECK_FALSE(walk_edge_ring(closed, t, 0, 1, 3).closed);  // more tets than the limit
   }
   const Tet& first = closed.tets[0];
   int a = -1, b = -1;  // a boundary edge of the first tet: the ring vertices it holds
   for (int u : first) if (u != 0 && u != 1) (a < 0 ? a : b) = u;
-  CHECK(tets_around_edge(closed, 0, a, b, 10) == -1);
+  CHECK_FALSE(walk_edge_ring(closed, 0, a, b, 10).closed);
 }

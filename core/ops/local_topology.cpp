@@ -40,22 +40,26 @@ bool face_exists(const TetMesh& mesh, int a, int b, int c) {
   return false;
 }
 
-int tets_around_edge(const TetMesh& mesh, int t, int a, int b, int limit) {
-  // `exit` is the vertex of `current` opposite the face the walk leaves by; that face holds a, b and
-  // the tet's other vertex, which the next tet shares and leaves opposite to in turn.
-  auto other = [&](int tet, int not_this) {
-    for (int u : mesh.tets[tet]) if (u != a && u != b && u != not_this) return u;
-    return -1;
-  };
-  int current = t, exit = other(t, -1), count = 1;
+EdgeRing walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit) {
+  EdgeRing r;
+  int current = t;
   while (true) {
-    const int next = mesh.neighbours[current][mesh.local_index(current, exit)];
-    if (next == kNoTet) return -1;
-    if (next == t) return count;
-    if (++count > limit) return count;
-    exit = other(current, exit);
+    // The directed link edge from -> to with (a, b, from, to) keeping the tet's orientation, as in
+    // edge_ring; the next tet is across the face (a, b, to), opposite `from`.
+    const int ia = mesh.local_index(current, a), ib = mesh.local_index(current, b);
+    int rest[2], n = 0;
+    for (int i = 0; i < 4; ++i) if (i != ia && i != ib) rest[n++] = i;
+    if (!is_even({ia, ib, rest[0], rest[1]})) std::swap(rest[0], rest[1]);
+    r.tets.push_back(current);
+    r.ring.push_back(mesh.tets[current][rest[0]]);
+    if (static_cast<int>(r.tets.size()) > limit) return r;
+    const int next = mesh.neighbours[current][rest[0]];
+    if (next == kNoTet) return r;
+    if (next == t) break;
     current = next;
   }
+  r.ok = r.closed = true;
+  return r;
 }
 
 EdgeRing edge_ring(const TetMesh& mesh, int a, int b) {

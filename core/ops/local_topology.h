@@ -20,10 +20,12 @@ struct EdgeRing {
 };
 EdgeRing edge_ring(const TetMesh& mesh, int a, int b);
 
-// How many tets surround edge ab, walking face neighbours from tet t (which holds a and b) without
-// building a star: the count if the walk closes, -1 if it reaches the boundary, or limit + 1 as soon
-// as it passes `limit`. A cheap filter before edge_ring for callers that need only small closed rings.
-int tets_around_edge(const TetMesh& mesh, int t, int a, int b, int limit);
+// Edge ab's ring found by walking face neighbours from tet t (which holds a and b) instead of
+// searching a's star: the same cycle, in the same direction, as edge_ring's, but starting at t
+// (edge_ring starts where the star search first meets the edge). ok and closed only if the walk
+// comes back to t within `limit` tets (it stops there, or at the boundary); no manifold check. A
+// cheap filter before edge_ring for callers that need only small closed rings.
+EdgeRing walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit);
 
 // Mean length of the edges from v to the other vertices of its star's tets (each counted once per
 // tet): the local size that scales a vertex's trial steps.

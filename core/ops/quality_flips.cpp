@@ -79,6 +79,24 @@ RingTriangulation best_ring_triangulation(const TetMesh& m, int a, int b, const 
   return out;
 }
 
+// Whether a flip of edge ab could gain, judged on the ring found by walking from the tet: the same
+// cycle as edge_ring's, started elsewhere, so the same tets up to the order of their vertices, hence
+// a margin far above rounding. Most edges tried gain nothing; this spares them the star search
+// edge_ring makes (which fixes where the ring starts, and so which 4-4 diagonal is tried first).
+bool flip_may_gain(const TetMesh& m, int a, int b, const EdgeRing& w, const QualityFlipOptions& o) {
+  const double bar = min_shape(m, w.tets) + o.min_gain - 1e-9;
+  const std::vector<int>& x = w.ring;
+  if (x.size() == 3) return std::min(shape(m, x[0], x[1], x[2], a), shape(m, x[0], x[1], x[2], b)) > bar;
+  if (x.size() == 4) {
+    for (int k = 0; k < 2; ++k) {
+      const int c = x[k], d = x[k + 2], p = x[k + 1], q = x[(k + 3) % 4];
+      if (std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)}) > bar) return true;
+    }
+    return false;
+  }
+  return o.edge_removal && best_ring_triangulation(m, a, b, x).worst > bar;
+}
+
 struct FlipTry {
   OpResult applied;        // the flip made, if any
   bool refused = false;    // a flip with enough gain was refused: its duplicate checks look beyond t's stars
@@ -97,8 +115,9 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
   for (const auto& e : kTetEdge) {
     const int a = v[e[0]], b = v[e[1]];
     const int largest = o.edge_removal ? kMaxRemovalRing : 4;  // only closed rings of 3 to `largest` tets flip here
-    const int around = tets_around_edge(m, t, a, b, largest);
-    if (around < 3 || around > largest) continue;
+    const EdgeRing walked = walk_edge_ring(m, t, a, b, largest);
+    if (!walked.closed || walked.tets.size() < 3) continue;
+    if (!flip_may_gain(m, a, b, walked, o)) continue;
     const EdgeRing r = edge_ring(m, a, b);
     if (!r.ok || !r.closed) continue;
     const double before = min_shape(m, r.tets);
