@@ -97,13 +97,34 @@ bool MoveGuard::triangle_avoids_target(const Vec3& a, const Vec3& b, const Vec3&
 }
 
 bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
-  for (const int* f = boundary_.umbrella_begin(v); f != boundary_.umbrella_end(v); ++f) {
-    const Tri& tri = boundary_.face(*f);
-    Vec3 q[3];
-    for (int i = 0; i < 3; ++i) q[i] = tri[i] == v ? p : mesh_.positions[tri[i]];
-    if (!triangle_avoids_target(q[0], q[1], q[2])) return false;
+  // One tree query for the whole umbrella (with v at p), each face of T it finds tested against the
+  // umbrella faces whose box it meets: the same tests as a query per face (triangles in disjoint
+  // boxes cannot meet), with one descent of the tree instead of one per face.
+  const int* begin = boundary_.umbrella_begin(v);
+  const int n = static_cast<int>(boundary_.umbrella_end(v) - begin);
+  umbrella_boxes_.assign(n, Box3());
+  umbrella_corners_.resize(3 * static_cast<size_t>(n));
+  Box3 all;
+  for (int i = 0; i < n; ++i) {
+    const Tri& tri = boundary_.face(begin[i]);
+    for (int k = 0; k < 3; ++k) {
+      umbrella_corners_[3 * i + k] = tri[k] == v ? p : mesh_.positions[tri[k]];
+      umbrella_boxes_[i].extend(umbrella_corners_[3 * i + k]);
+    }
+    all.extend(umbrella_boxes_[i]);
   }
-  return true;
+  return target_tree_.for_each_overlap(all, [&](int g) {
+    const Tri& t = target_.faces[g];
+    const Vec3 &a = target_.vertices[t[0]], &b = target_.vertices[t[1]], &c = target_.vertices[t[2]];
+    Box3 g_box;
+    for (const Vec3* q : {&a, &b, &c}) g_box.extend(*q);
+    for (int i = 0; i < n; ++i) {
+      if (!umbrella_boxes_[i].overlaps(g_box)) continue;
+      const Vec3* q = &umbrella_corners_[3 * i];
+      if (triangles_intersect(q[0], q[1], q[2], a, b, c)) return false;
+    }
+    return true;
+  });
 }
 
 bool MoveGuard::triangles_avoid_target(const std::vector<Tri>& triangles) const {

@@ -81,7 +81,9 @@ class MoveGuard {
   BoundaryIndex boundary_;
   mutable Refusals refusals_;
   mutable double check_seconds_ = 0;
-  mutable std::vector<Box3> umbrella_boxes_;  // scratch of umbrella_avoids_boundary (no allocation per call)
+  // Scratch of the umbrella checks (no allocation per call): each umbrella face's box and corners.
+  mutable std::vector<Box3> umbrella_boxes_;
+  mutable std::vector<Vec3> umbrella_corners_;
 };
 
 // Boxes of a triangle mesh's faces, for an AabbTree over them.
