@@ -96,12 +96,9 @@ bool MoveGuard::triangle_avoids_target(const Vec3& a, const Vec3& b, const Vec3&
   });
 }
 
-bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
-  // One tree query for the whole umbrella (with v at p), each face of T it finds tested against the
-  // umbrella faces whose box it meets: the same tests as a query per face (triangles in disjoint
-  // boxes cannot meet), with one descent of the tree instead of one per face.
+Box3 MoveGuard::umbrella_at(int v, const Vec3& p) const {
   const int* begin = boundary_.umbrella_begin(v);
-  const int n = static_cast<int>(boundary_.umbrella_end(v) - begin);
+  const int n = static_cast<int>(boundary_.umbrella_size(v));
   umbrella_boxes_.assign(n, Box3());
   umbrella_corners_.resize(3 * static_cast<size_t>(n));
   Box3 all;
@@ -113,6 +110,15 @@ bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
     }
     all.extend(umbrella_boxes_[i]);
   }
+  return all;
+}
+
+bool MoveGuard::umbrella_avoids_target(int v, const Vec3& p) const {
+  // One tree query for the whole umbrella (with v at p), each face of T it finds tested against the
+  // umbrella faces whose box it meets: the same tests as a query per face (triangles in disjoint
+  // boxes cannot meet), with one descent of the tree instead of one per face.
+  const int n = static_cast<int>(boundary_.umbrella_size(v));
+  const Box3 all = umbrella_at(v, p);
   return target_tree_.for_each_overlap(all, [&](int g) {
     const Tri& t = target_.faces[g];
     const Vec3 &a = target_.vertices[t[0]], &b = target_.vertices[t[1]], &c = target_.vertices[t[2]];
@@ -170,13 +176,8 @@ bool MoveGuard::umbrella_avoids_boundary(int v, const Vec3& p) const {
   // meets: the same tests as face by face (disjoint closed boxes cannot hold touching triangles),
   // the hottest check of the smoothing passes.
   const int* begin = boundary_.umbrella_begin(v);
-  const int n = static_cast<int>(boundary_.umbrella_end(v) - begin);
-  umbrella_boxes_.assign(n, Box3());
-  Box3 all;
-  for (int i = 0; i < n; ++i) {
-    for (int u : boundary_.face(begin[i])) umbrella_boxes_[i].extend(pos(u));
-    all.extend(umbrella_boxes_[i]);
-  }
+  const int n = static_cast<int>(boundary_.umbrella_size(v));
+  const Box3 all = umbrella_at(v, p);
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if (boundary_triangles_clash(boundary_.face(begin[i]), boundary_.face(begin[j]), umbrella_boxes_[i], pos)) return false;

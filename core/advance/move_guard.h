@@ -72,6 +72,8 @@ class MoveGuard {
   bool triangle_avoids_target(const Vec3& a, const Vec3& b, const Vec3& c) const;
   bool umbrella_avoids_target(int v, const Vec3& p) const;
   bool umbrella_avoids_boundary(int v, const Vec3& p) const;
+  // Fills the scratch below for v's umbrella with v at p; returns the box of the whole umbrella.
+  Box3 umbrella_at(int v, const Vec3& p) const;
 
   TetMesh& mesh_;
   const TriMesh& target_;

@@ -30,23 +30,16 @@ double mean_ratio(const TetMesh& m, const Tet& t) {
   return tet_mean_ratio(m.positions[t[0]], m.positions[t[1]], m.positions[t[2]], m.positions[t[3]]);
 }
 
-// The worst mean ratio a plan leaves, or -1 if it fails the length rule.
-double planned_worst(const TetMesh& m, const CollapsePlan& plan, int keep, const EdgeSizing& max_length) {
+// The worst mean ratio a plan leaves.
+double planned_worst(const TetMesh& m, const CollapsePlan& plan) {
   double worst = 1;
-  for (const Tet& t : plan.new_tets) {
-    for (int u : t) {
-      if (u == keep) continue;
-      const double bound = max_length.at(u, keep);
-      if ((m.positions[u] - m.positions[keep]).squaredNorm() > bound * bound) return -1;
-    }
-    worst = std::min(worst, mean_ratio(m, t));
-  }
+  for (const Tet& t : plan.new_tets) worst = std::min(worst, mean_ratio(m, t));
   return worst;
 }
 
-// Whether collapsing `remove` into `keep` would leave an edge longer than its bound: planned_worst's
-// length rule (edges from keep to the vertices of remove's star outside the edge's shell), checked
-// before the plan, whose orientation tests cost more. Most candidates fail it (sphere, l = 2%: two
+// Whether collapsing `remove` into `keep` would leave an edge longer than its bound (the edges from
+// keep to the vertices of remove's star outside the edge's shell: those of the new tets). Checked
+// before the plan, whose orientation tests cost more: most candidates fail it (sphere, l = 2%: two
 // thirds of the refusals).
 bool collapse_too_long(const TetMesh& m, int keep, int remove, const EdgeSizing& max_length, std::vector<int>& star) {
   m.vertex_star(remove, star);
@@ -164,8 +157,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
         if (collapse_too_long(mesh, d[0], d[1], max_length, star)) { too_long = true; continue; }
         CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0});
         if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
-        const double worst = planned_worst(mesh, plan, d[0], max_length);
-        if (worst < 0) { too_long = true; continue; }
+        const double worst = planned_worst(mesh, plan);
         if (worst < std::min(replaced_worst(mesh, plan), o.min_quality)) continue;
         acceptable.push_back({worst, d, std::move(plan)});
       }
