@@ -103,9 +103,11 @@ std::vector<int> shell_in(const TetMesh& mesh, const std::vector<int>& star_remo
 }
 
 // Every check of a plan but orientation, in order of cost; the link condition only if asked.
-CollapsePlan plan_topology(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link) {
+// `star_of_remove` is mesh.vertex_star(remove).
+CollapsePlan plan_topology(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link,
+                           std::vector<int> star_of_remove) {
   CollapsePlan plan;
-  plan.old_tets = mesh.vertex_star(remove);
+  plan.old_tets = std::move(star_of_remove);
   const std::vector<int> shell = shell_in(mesh, plan.old_tets, keep);
   if (shell.empty()) {
     plan.refusal = OpRefusal::kNoSuchElement;
@@ -137,13 +139,17 @@ bool distinct_live_vertices(const TetMesh& mesh, int keep, int remove) {
   return valid_vertex(mesh, keep) && valid_vertex(mesh, remove) && keep != remove;
 }
 
-CollapsePlan plan_collapse(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link) {
+// `star_of_remove`: the caller's mesh.vertex_star(remove), or null to find it here (after the ids are
+// checked).
+CollapsePlan plan_collapse(const TetMesh& mesh, int keep, int remove, CollapseEnds ends, bool check_link,
+                           const std::vector<int>* star_of_remove) {
   CollapsePlan plan;
   if (!distinct_live_vertices(mesh, keep, remove)) {
     plan.refusal = OpRefusal::kBadInput;
     return plan;
   }
-  plan = plan_topology(mesh, keep, remove, ends, check_link);
+  plan = plan_topology(mesh, keep, remove, ends, check_link,
+                       star_of_remove ? *star_of_remove : mesh.vertex_star(remove));
   if (plan.feasible() && !all_positive(mesh, plan.new_tets)) plan.refusal = OpRefusal::kWouldInvert;
   return plan;
 }
@@ -167,11 +173,12 @@ CollapsePlan plan_edge_collapse(const TetMesh& mesh, int keep, int remove) {
   const CollapseEnds ends = distinct_live_vertices(mesh, keep, remove)
                                 ? CollapseEnds{mesh.is_boundary_vertex(keep), mesh.is_boundary_vertex(remove)}
                                 : CollapseEnds{};
-  return plan_collapse(mesh, keep, remove, ends, true);
+  return plan_collapse(mesh, keep, remove, ends, true, nullptr);
 }
 
-CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends) {
-  return plan_collapse(mesh, keep, remove, ends, false);
+CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends,
+                                         const std::vector<int>& star_of_remove) {
+  return plan_collapse(mesh, keep, remove, ends, false, &star_of_remove);
 }
 
 OpResult apply_edge_collapse(TetMesh& mesh, const CollapsePlan& plan) {

@@ -45,8 +45,10 @@ struct CollapseEnds {
 };
 // plan_edge_collapse without the link condition, its costly part: for callers that rank many
 // candidates by geometry and then test only the winner with collapse_keeps_manifold(mesh, keep,
-// remove, plan). A plan from here must not be applied before that test passes.
-CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends);
+// remove, plan). A plan from here must not be applied before that test passes. `star_of_remove` is
+// mesh.vertex_star(remove), which such callers have found already.
+CollapsePlan plan_edge_collapse_geometry(const TetMesh& mesh, int keep, int remove, CollapseEnds ends,
+                                         const std::vector<int>& star_of_remove);
 // Applies a feasible plan made for this mesh as it is now.
 OpResult apply_edge_collapse(TetMesh& mesh, const CollapsePlan& plan);
 // plan + apply.

@@ -79,6 +79,17 @@ RingTriangulation best_ring_triangulation(const TetMesh& m, int a, int b, const 
   return out;
 }
 
+// The worst shape the 3-2 flip of edge ab leaves (its link ring x of 3 vertices, in ring order).
+double after_32(const TetMesh& m, int a, int b, const std::vector<int>& x) {
+  return std::min(shape(m, x[0], x[1], x[2], a), shape(m, x[0], x[1], x[2], b));
+}
+
+// The worst shape the 4-4 flip of edge ab onto the diagonal x[k] x[k + 2] of its link ring x leaves.
+double after_44(const TetMesh& m, int a, int b, const std::vector<int>& x, int k) {
+  const int c = x[k], d = x[k + 2], p = x[k + 1], q = x[(k + 3) % 4];
+  return std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)});
+}
+
 // Whether a flip of edge ab could gain, judged on the ring found by walking from the tet: the same
 // cycle as edge_ring's, started elsewhere, so the same tets up to the order of their vertices, hence
 // a margin far above rounding. Most edges tried gain nothing; this spares them the star search
@@ -86,14 +97,8 @@ RingTriangulation best_ring_triangulation(const TetMesh& m, int a, int b, const 
 bool flip_may_gain(const TetMesh& m, int a, int b, const EdgeRing& w, const QualityFlipOptions& o) {
   const double bar = min_shape(m, w.tets) + o.min_gain - 1e-9;
   const std::vector<int>& x = w.ring;
-  if (x.size() == 3) return std::min(shape(m, x[0], x[1], x[2], a), shape(m, x[0], x[1], x[2], b)) > bar;
-  if (x.size() == 4) {
-    for (int k = 0; k < 2; ++k) {
-      const int c = x[k], d = x[k + 2], p = x[k + 1], q = x[(k + 3) % 4];
-      if (std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)}) > bar) return true;
-    }
-    return false;
-  }
+  if (x.size() == 3) return after_32(m, a, b, x) > bar;
+  if (x.size() == 4) return after_44(m, a, b, x, 0) > bar || after_44(m, a, b, x, 1) > bar;
   return o.edge_removal && best_ring_triangulation(m, a, b, x).worst > bar;
 }
 
@@ -122,15 +127,13 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     if (!r.ok || !r.closed) continue;
     const double before = min_shape(m, r.tets);
     if (r.tets.size() == 3) {
-      const int x = r.ring[0], y = r.ring[1], z = r.ring[2];
-      const double after = std::min(shape(m, x, y, z, a), shape(m, x, y, z, b));
-      if (after > before + o.min_gain && took(flip_32(m, a, b))) { ++s.flips_32; return out; }
+      if (after_32(m, a, b, r.ring) > before + o.min_gain && took(flip_32(m, a, b))) { ++s.flips_32; return out; }
     } else if (r.tets.size() == 4) {
-      for (int k = 0; k < 2; ++k) {
-        const int c = r.ring[k], d = r.ring[k + 2], p = r.ring[k + 1], q = r.ring[(k + 3) % 4];
-        const double after = std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)});
-        if (after > before + o.min_gain && took(flip_44(m, a, b, c, d))) { ++s.flips_44; return out; }
-      }
+      for (int k = 0; k < 2; ++k)
+        if (after_44(m, a, b, r.ring, k) > before + o.min_gain && took(flip_44(m, a, b, r.ring[k], r.ring[k + 2]))) {
+          ++s.flips_44;
+          return out;
+        }
     } else if (o.edge_removal) {
       const RingTriangulation best = best_ring_triangulation(m, a, b, r.ring);
       if (best.worst > before + o.min_gain && took(flip_edge_removal(m, a, b, best.triangles))) {

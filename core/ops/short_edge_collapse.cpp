@@ -41,8 +41,8 @@ double planned_worst(const TetMesh& m, const CollapsePlan& plan) {
 // keep to the vertices of remove's star outside the edge's shell: those of the new tets). Checked
 // before the plan, whose orientation tests cost more: most candidates fail it (sphere, l = 2%: two
 // thirds of the refusals).
-bool collapse_too_long(const TetMesh& m, int keep, int remove, const EdgeSizing& max_length, std::vector<int>& star) {
-  m.vertex_star(remove, star);
+// `star` is m.vertex_star(remove).
+bool collapse_too_long(const TetMesh& m, int keep, int remove, const EdgeSizing& max_length, const std::vector<int>& star) {
   for (int t : star) {
     const Tet& q = m.tets[t];
     if (std::find(q.begin(), q.end(), keep) != q.end()) continue;  // in the shell: vanishes
@@ -123,7 +123,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
   TouchClock clock(mesh.num_vertices());
   struct Refused { std::uint64_t when; long long ShortEdgeCollapseStats::*counter; };
   std::unordered_map<std::uint64_t, Refused> refused;
-  std::vector<int> star;  // scratch of collapse_too_long
+  std::vector<int> star;  // the removed end's star, one buffer for every candidate
   for (int pass = 0; pass < o.max_passes; ++pass) {
     const std::vector<ShortEdge> candidates = short_edges(mesh, min_length);
     if (candidates.empty()) break;
@@ -154,8 +154,9 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       OpRefusal last_refusal = OpRefusal::kNone;
       bool too_long = false;
       for (const auto& d : directions) {
+        mesh.vertex_star(d[1], star);
         if (collapse_too_long(mesh, d[0], d[1], max_length, star)) { too_long = true; continue; }
-        CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0});
+        CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0}, star);
         if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
         const double worst = planned_worst(mesh, plan);
         if (worst < std::min(replaced_worst(mesh, plan), o.min_quality)) continue;
