@@ -264,6 +264,9 @@ std::vector<int> TetMesh::compact() {
   tet_alive.assign(nt, 1);
   vertex_attributes.remap(vertex_map, nv);
   tet_attributes.remap(tet_map, nt);
+  ++renumbering_.count;
+  renumbering_.vertices = vertex_map;
+  renumbering_.tets = std::move(tet_map);
   return vertex_map;
 }
 

@@ -2,6 +2,7 @@
 // The tetrahedral mesh M: index arrays, a face-neighbour table and one incident tet per vertex
 // (see ../shared/design/ARCHITECTURE.md). Deleted tets are tombstoned and removed by compact().
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -90,10 +91,21 @@ class TetMesh {
 
   // Drops dead tets and vertices no tet uses; remaps attributes. Returns old->new vertex map.
   std::vector<int> compact();
+  // How the last compact() renumbered (old id -> new id, -1 where dropped), and how many times it has
+  // run: state kept by id across calls (ChangeSnapshot, the smoother's settled vertices) follows one
+  // renumbering this way and starts over after more.
+  struct Renumbering {
+    std::uint64_t count = 0;
+    std::vector<int> vertices, tets;
+  };
+  const Renumbering& last_renumbering() const { return renumbering_; }
 
   // Adjacency symmetry, exact positive orientation, vertex_tet, closed manifold boundary and the
   // Euler characteristics. expected_boundary_euler < -1000 skips that check.
   InvariantReport check_invariants(long expected_boundary_euler = 2) const;
+
+ private:
+  Renumbering renumbering_;
 };
 
 }  // namespace advol

@@ -8,6 +8,7 @@
 // Deterministic: ties in length are broken by the sorted vertex ids of the edge; candidates are
 // split in (length descending, ids ascending) order.
 #include "core/mesh/tet_mesh.h"
+#include "core/ops/change_snapshot.h"
 #include "core/ops/edge_sizing.h"
 
 namespace advol {
@@ -22,6 +23,17 @@ struct LongestEdgeStats {
   long long splits = 0;
   long long refused_splits = 0;
   long long new_vertices = 0;
+  long long scanned_tets = 0;    // tets looked at, summed over passes (fewer with a LongestEdgeMemory)
+};
+
+// What a call leaves for the next one on the same mesh (the loop refines after every advance): whether
+// it ended with no long edge left, and a snapshot of the mesh then. If it did, the next call's first
+// scan looks only at tets with a vertex changed since (every other tet is as it was, with no long
+// edge), and each later pass at the tets the last one made; the outcome is that of full scans.
+struct LongestEdgeMemory {
+  ChangeSnapshot snapshot{{kSizeScaleAttribute}};
+  double max_length = 0;  // the bound it was made with
+  bool none_left = false;
 };
 
 // Throws std::invalid_argument if max_edge_length is not a positive finite number.
@@ -29,6 +41,6 @@ LongestEdgeStats longest_edge_bisection(TetMesh& mesh, double max_edge_length,
                                         const LongestEdgeOptions& options = {});
 // The same with a length per edge: a tet's candidate is the edge longest relative to its own bound.
 LongestEdgeStats longest_edge_bisection(TetMesh& mesh, const EdgeSizing& max_edge_length,
-                                        const LongestEdgeOptions& options = {});
+                                        const LongestEdgeOptions& options = {}, LongestEdgeMemory* memory = nullptr);
 
 }  // namespace advol

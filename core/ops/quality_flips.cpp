@@ -162,11 +162,29 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
 
 }  // namespace
 
-QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o) {
+QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o, QualityFlipMemory* memory) {
   QualityFlipStats s;
   // A tet whose try found no flip is tried again only once a flip touched one of its vertices.
   TouchClock clock(mesh.num_vertices());
   std::vector<std::uint64_t> failed_at(mesh.tets.size(), TouchClock::kNever);
+  if (memory && (memory->threshold != o.threshold || memory->min_gain != o.min_gain || memory->edge_removal != o.edge_removal)) {
+    memory->snapshot.forget();  // made with other options: nothing it remembers holds
+    memory->fruitless.clear();
+  }
+  if (memory && memory->snapshot.taken()) {
+    // Fruitless tries of the last call on stars that are as they were then stand from the start
+    // (time 0: any touch in this call is later).
+    const std::vector<char> stale = memory->snapshot.stale_stars(mesh);
+    for (int then : memory->fruitless) {
+      const int t = memory->snapshot.tet_now(mesh, then);  // compact() may have moved it
+      if (t < 0 || t >= mesh.tet_slots() || !mesh.alive(t)) continue;
+      const Tet& v = mesh.tets[t];
+      if (!stale[v[0]] && !stale[v[1]] && !stale[v[2]] && !stale[v[3]]) {
+        failed_at[t] = 0;
+        ++s.remembered;
+      }
+    }
+  }
   for (int pass = 0; pass < o.max_passes; ++pass) {
     ++s.passes;
     const long long before = s.total();
@@ -183,6 +201,15 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o) {
       failed_at[t] = f.applied || f.refused ? TouchClock::kNever : when;
     }
     if (s.total() == before) break;
+  }
+  if (memory) {
+    memory->threshold = o.threshold;
+    memory->min_gain = o.min_gain;
+    memory->edge_removal = o.edge_removal;
+    memory->fruitless.clear();
+    for (int t = 0; t < static_cast<int>(failed_at.size()) && t < mesh.tet_slots(); ++t)
+      if (mesh.alive(t) && clock.untouched_since(mesh.tets[t], failed_at[t])) memory->fruitless.push_back(t);
+    memory->snapshot.take(mesh);
   }
   return s;
 }

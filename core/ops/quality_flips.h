@@ -5,7 +5,10 @@
 // tet, flip_edge_removal in core/ops/flips.h), and the 2-3 flip of each interior face; apply the
 // first whose new tets have a better minimum mean ratio than the tets they replace. Boundary faces are never touched, so M's boundary keeps its shape.
 // Deterministic: tets in slot order, edges and faces in local order.
+#include <vector>
+
 #include "core/mesh/tet_mesh.h"
+#include "core/ops/change_snapshot.h"
 
 namespace advol {
 
@@ -18,9 +21,22 @@ struct QualityFlipOptions {
 
 struct QualityFlipStats {
   long long passes = 0, flips_32 = 0, flips_23 = 0, flips_44 = 0, edge_removals = 0;
+  long long remembered = 0;  // fruitless tries of the last call taken as standing (QualityFlipMemory)
   long long total() const { return flips_32 + flips_23 + flips_44 + edge_removals; }
 };
 
-QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& options = {});
+// What a call leaves for the next one on the same mesh (the loop flips after every advance): the tets
+// whose try found no flip and still stood so when it ended, and a snapshot of the mesh then. The next
+// call does not try such a tet again while the stars of its four vertices are unchanged (a try looks
+// at nothing else), so its outcome is the same as without the memory.
+struct QualityFlipMemory {
+  ChangeSnapshot snapshot;  // flips depend on positions and topology alone
+  double threshold = -1, min_gain = -1;  // what the tries were made with
+  bool edge_removal = false;
+  std::vector<int> fruitless;  // tet slots
+};
+
+QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& options = {},
+                                  QualityFlipMemory* memory = nullptr);
 
 }  // namespace advol

@@ -113,7 +113,8 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_lengt
 }
 
 ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min_length,
-                                            const EdgeSizing& max_length, const ShortEdgeCollapseOptions& o) {
+                                            const EdgeSizing& max_length, const ShortEdgeCollapseOptions& o,
+                                            ShortEdgeCollapseMemory* memory) {
   const double min_edge_length = min_length.global(), max_edge_length = max_length.global();
   if (!(min_edge_length > 0) || !(max_edge_length > min_edge_length) || !std::isfinite(max_edge_length))
     throw std::invalid_argument("collapse_short_edges: need 0 < min_edge_length < max_edge_length, finite");
@@ -123,6 +124,24 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
   TouchClock clock(mesh.num_vertices());
   struct Refused { std::uint64_t when; long long ShortEdgeCollapseStats::*counter; };
   std::unordered_map<std::uint64_t, Refused> refused;
+  if (memory && (memory->min_length != min_edge_length || memory->max_length != max_edge_length ||
+                 memory->min_quality != o.min_quality)) {
+    memory->snapshot.forget();  // made with other bounds: nothing it remembers holds
+    memory->refusals.clear();
+  }
+  if (memory && memory->snapshot.taken()) {
+    // Refusals of the last call whose two stars are as they were then stand from the start (time 0:
+    // any touch in this call is later).
+    const std::vector<char> stale = memory->snapshot.stale_stars(mesh);
+    for (const auto& r : memory->refusals) {
+      // Ids as they are now (compact() keeps their order, so the lower end stays the lower).
+      const int a = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge >> 32));
+      const int b = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge & 0xffffffffULL));
+      if (a < 0 || b < 0 || a >= mesh.num_vertices() || b >= mesh.num_vertices() || stale[a] || stale[b]) continue;
+      refused[static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b)] = {0, r.counter};
+    }
+    s.remembered = static_cast<long long>(refused.size());
+  }
   std::vector<int> star;  // the removed end's star, one buffer for every candidate
   for (int pass = 0; pass < o.max_passes; ++pass) {
     const std::vector<ShortEdge> candidates = short_edges(mesh, min_length);
@@ -188,6 +207,17 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       refused[key] = {when, counter};
     }
     if (s.collapses == before) break;
+  }
+  if (memory) {
+    memory->min_length = min_edge_length;
+    memory->max_length = max_edge_length;
+    memory->min_quality = o.min_quality;
+    memory->refusals.clear();
+    for (const auto& [key, r] : refused) {
+      const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffULL);
+      if (clock.untouched_since({a, b}, r.when)) memory->refusals.push_back({key, r.counter});
+    }
+    memory->snapshot.take(mesh);
   }
   return s;
 }

@@ -10,7 +10,11 @@
 // When both ends are interior, the direction that leaves the better worst tet is taken.
 //
 // Deterministic: candidates sorted by (length, sorted ids).
+#include <cstdint>
+#include <vector>
+
 #include "core/mesh/tet_mesh.h"
+#include "core/ops/change_snapshot.h"
 #include "core/ops/edge_sizing.h"
 
 namespace advol {
@@ -26,6 +30,21 @@ struct ShortEdgeCollapseStats {
   long long collapses = 0;
   long long refused_topology = 0, refused_inversion = 0, refused_quality = 0, refused_length = 0;
   long long skipped_boundary = 0;  // both ends on the boundary
+  long long remembered = 0;  // refusals of the last call taken as standing (ShortEdgeCollapseMemory)
+};
+
+// What a call leaves for the next one on the same mesh (the loop collapses after every advance): the
+// refusals that still stood when it ended and a snapshot of the mesh then. The next call counts a
+// remembered refusal again without retrying it while neither end's star has changed (a verdict
+// depends on those two stars alone), so its outcome is the same as without the memory.
+struct ShortEdgeCollapseMemory {
+  struct Refusal {
+    std::uint64_t edge;  // lower id << 32 | higher id
+    long long ShortEdgeCollapseStats::*counter;
+  };
+  ChangeSnapshot snapshot{{kSizeScaleAttribute}};
+  double min_length = 0, max_length = 0, min_quality = 0;  // what the refusals were made with
+  std::vector<Refusal> refusals;
 };
 
 // Throws std::invalid_argument unless 0 < min_edge_length < max_edge_length, both finite.
@@ -34,6 +53,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_lengt
 // The same with bounds per edge (both sizings must scale alike, e.g. from the same "size_scale").
 ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min_edge_length,
                                             const EdgeSizing& max_edge_length,
-                                            const ShortEdgeCollapseOptions& options = {});
+                                            const ShortEdgeCollapseOptions& options = {},
+                                            ShortEdgeCollapseMemory* memory = nullptr);
 
 }  // namespace advol

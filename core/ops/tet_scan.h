@@ -31,4 +31,21 @@ std::vector<Item> scan_live_tets(const TetMesh& mesh, Pick pick) {
   return found;
 }
 
+// The same over the listed slots only (dead ones skipped), in list order.
+template <class Item, class Pick>
+std::vector<Item> scan_listed_tets(const TetMesh& mesh, const std::vector<int>& slots, Pick pick) {
+  constexpr int kBlock = 2048;
+  const int n = static_cast<int>(slots.size());
+  const int blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<Item>> parts(blocks);
+  tbb::parallel_for(0, blocks, [&](int b) {
+    const int end = std::min(n, (b + 1) * kBlock);
+    for (int k = b * kBlock; k < end; ++k)
+      if (mesh.alive(slots[k])) pick(slots[k], parts[b]);
+  });
+  std::vector<Item> found;
+  for (const auto& p : parts) found.insert(found.end(), p.begin(), p.end());
+  return found;
+}
+
 }  // namespace advol

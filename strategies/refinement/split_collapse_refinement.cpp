@@ -29,14 +29,15 @@ nlohmann::json SplitCollapseOptions::to_json() const {
 RefineStats SplitCollapseRefinement::refine(TetMesh& mesh, double l) {
   RefineStats out;
   // Local sizes ("size_scale", set by the loop where the front was blocked) shrink both bounds alike.
-  const LongestEdgeStats split = longest_edge_bisection(mesh, EdgeSizing(options_.split_factor * l, mesh), options_.bisection);
+  const LongestEdgeStats split = longest_edge_bisection(mesh, EdgeSizing(options_.split_factor * l, mesh), options_.bisection,
+                                                     &split_memory_);
   out.long_edges = split.long_edges;
   out.splits = split.splits;
   if (options_.collapse.max_passes > 0 && options_.collapse_factor > 0)
     out.collapses = collapse_short_edges(mesh, EdgeSizing(options_.collapse_factor * l, mesh),
-                                         EdgeSizing(options_.split_factor * l, mesh), options_.collapse).collapses;
+                                         EdgeSizing(options_.split_factor * l, mesh), options_.collapse, &collapse_memory_).collapses;
   if (options_.peel_below_sj > 0) out.peeled = peel_flat_boundary_tets(mesh, options_.peel_below_sj).peeled;
-  if (options_.quality_flips) out.flips = improve_by_flips(mesh, options_.flips).total();
+  if (options_.quality_flips) out.flips = improve_by_flips(mesh, options_.flips, &flip_memory_).total();
   return out;
 }
 

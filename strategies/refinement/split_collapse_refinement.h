@@ -39,6 +39,11 @@ class SplitCollapseRefinement : public RefinementPolicy {
 
  private:
   SplitCollapseOptions options_;
+  // Each operator's memory of its last call: refine runs after every advance, mostly on a mesh that
+  // changed only near the front, so the next call retries only there (same outcome; see each memory).
+  LongestEdgeMemory split_memory_;
+  ShortEdgeCollapseMemory collapse_memory_;
+  QualityFlipMemory flip_memory_;
 };
 
 }  // namespace advol
