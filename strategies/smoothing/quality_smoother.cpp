@@ -4,10 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <unordered_set>
 
 #include "core/advance/fronts.h"
-#include "core/ops/local_signature.h"
 #include "core/ops/local_topology.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
@@ -89,6 +87,21 @@ bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double thre
 
 }  // namespace
 
+void QualitySmoother::follow_renumbering(const TetMesh& mesh) {
+  const TetMesh::Renumbering& r = mesh.last_renumbering();
+  if (r.count == compactions_seen_) return;
+  std::vector<std::uint64_t> settled(mesh.num_vertices(), kNeverSettled), touched(mesh.num_vertices(), 0);
+  if (r.count == compactions_seen_ + 1)  // one compact() since the last pass: the times move with the ids
+    for (size_t v = 0; v < r.vertices.size() && v < settled_at_.size(); ++v)
+      if (r.vertices[v] >= 0 && r.vertices[v] < mesh.num_vertices()) {
+        settled[r.vertices[v]] = settled_at_[v];
+        touched[r.vertices[v]] = touched_at_[v];
+      }
+  settled_at_.swap(settled);  // after more than one (another mesh): nothing is known
+  touched_at_.swap(touched);
+  compactions_seen_ = r.count;
+}
+
 MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   MoveStats stats;
   const BoundaryIndex& boundary = guard.boundary();
@@ -96,10 +109,15 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
   // their distance from (below): build that snapshot only then.
   std::optional<SurfaceProjector> before;
   if (!target_) before.emplace(mesh, boundary);
-  // Stars settled in the last pass are looked up; this pass's settled stars replace them.
-  std::unordered_set<std::uint64_t> settled_last_pass;
-  settled_last_pass.swap(settled_);
-  settled_.reserve(settled_last_pass.size());
+  // What changed since the last pass ended (refinement, the advance, projections) touches the stars
+  // it changed, all at one new time.
+  follow_renumbering(mesh);
+  settled_at_.resize(mesh.num_vertices(), kNeverSettled);
+  touched_at_.resize(mesh.num_vertices(), 0);
+  ++clock_;
+  const std::vector<char> stale = last_pass_end_.stale_stars(mesh);  // all stale before the first pass
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (stale[v]) touched_at_[v] = clock_;
   const double p_exp = options_.exponent;
   const std::vector<double>* active = mesh.vertex_attributes.find("active");
   const std::vector<double>* distance = mesh.vertex_attributes.find("distance_to_target");
@@ -109,20 +127,20 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     if (mesh.vertex_tet[v] == kNoTet) continue;
     const bool on_boundary = boundary.is_boundary_vertex(v);
     if (on_boundary && !options_.smooth_boundary) continue;
-    mesh.vertex_star(v, star);
     const bool on_front = on_boundary && active && (*active)[v] > 0;
-    if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
-    // Off the front, a vertex whose line search found no lower energy last time, in a star that has
-    // not changed by a bit since, would find none again: skip it (the same outcome, without the work;
-    // it passed the edge-length check below then, so it would now).
-    const std::uint64_t signature = on_front ? 0 : star_signature(mesh, v, star, on_boundary ? 1 : 0);
-    if (!on_front && settled_last_pass.count(signature)) {
-      settled_.insert(signature);
+    // Off the front, a vertex whose line search found no lower energy when last visited, in a star
+    // untouched since (no vertex of it moved, no tet of it changed), would find none again: skip it
+    // (the same outcome, without the work; it passed the edge-length check below then, so it would now).
+    if (!on_front && settled_at_[v] != kNeverSettled && touched_at_[v] <= settled_at_[v]) {
       ++skipped_settled_;
       continue;
     }
+    settled_at_[v] = kNeverSettled;
+    mesh.vertex_star(v, star);
+    if (!on_front && options_.skip_above < 1 && star_is_good(mesh, star, options_.skip_above)) continue;
     const double h_edge = mean_star_edge_length(mesh, star, v);
     if (!(h_edge > 0)) continue;
+    const Vec3 visited_at = mesh.positions[v];
     // Set once a trial step lowers the energy: from then on the guard decides, and its verdict
     // depends on the rest of the mesh, which the signature does not cover.
     bool lowered_energy = false;
@@ -185,8 +203,15 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
       }
       if (!moved) break;
     }
-    if (!on_front && !lowered_energy) settled_.insert(signature);
+    if (mesh.positions[v] != visited_at) {
+      // v moved: every star holding v changed, now.
+      ++clock_;
+      for (int t : star)
+        for (int u : mesh.tets[t]) touched_at_[u] = clock_;
+    }
+    if (!on_front && !lowered_energy) settled_at_[v] = clock_;
   }
+  last_pass_end_.take(mesh);
   return stats;
 }
 

@@ -6,12 +6,13 @@
 // shrink; inactive boundary vertices (near T) are put back at their distance from T instead, since
 // M's own boundary is a chordal surface inside T and sliding along it, pass after pass, shrinks M. Backtracking line search on the energy; every move guarded.
 #include <cstdint>
-#include <unordered_set>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/interfaces/mesh_strategies.h"
 #include "core/io/json_options.h"
+#include "core/ops/change_snapshot.h"
 
 namespace advol {
 
@@ -55,11 +56,19 @@ class QualitySmoother : public Smoother {
   long long skipped_settled() const { return skipped_settled_; }
 
  private:
+  void follow_renumbering(const TetMesh& mesh);  // re-indexes settled_at_ and touched_at_ after compact()
+
   QualitySmootherOptions options_;
   const ClosestPointQuery* target_ = nullptr;
-  // Signatures (core/ops/local_signature.h) of the stars, off the front, in which the last pass's
-  // line search found no lower energy.
-  std::unordered_set<std::uint64_t> settled_;
+  // Per vertex off the front, when its line search last found no lower energy (kNeverSettled: not
+  // since its last visit), and when its star was last touched: a vertex of it moved in a pass, or,
+  // at the start of a pass, anything of it changed since the last pass ended (last_pass_end_). Times
+  // count on clock_, which every touch advances.
+  static constexpr std::uint64_t kNeverSettled = UINT64_MAX;
+  std::vector<std::uint64_t> settled_at_, touched_at_;
+  std::uint64_t clock_ = 0;
+  std::uint64_t compactions_seen_ = 0;  // mesh.last_renumbering().count the arrays are indexed by
+  ChangeSnapshot last_pass_end_;
   long long skipped_settled_ = 0;
 };
 
