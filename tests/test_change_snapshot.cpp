@@ -179,6 +179,27 @@ TEST_CASE("refinement memories: the same meshes and counts as without them, call
   CHECK(scanned_with < scanned_without);
 }
 
+TEST_CASE("short-edge collapse: passes that look only around what the last one changed collapse as full scans do", "[ops][snapshot]") {
+  // One call of several passes (each after the first finds short edges only around the vertices the
+  // last one touched) against calls of one pass each (each scans every tet).
+  TetMesh m = test::tet_ball(3);
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (!m.is_boundary_vertex(v)) nudge(m, v, 0.08 * Vec3(std::sin(3.1 * v), std::cos(1.7 * v), std::sin(0.9 * v + 1)));
+  const double h = mean_edge(m);
+  TetMesh twin = m;
+  ShortEdgeCollapseOptions several, one;
+  several.max_passes = 4;
+  one.max_passes = 1;
+  const ShortEdgeCollapseStats together = collapse_short_edges(m, EdgeSizing(0.9 * h, m), EdgeSizing(1.5 * h, m), several);
+  REQUIRE(together.passes >= 2);  // so the passes after the first are exercised
+  long long collapses = 0;
+  for (long long pass = 0; pass < together.passes; ++pass)
+    collapses += collapse_short_edges(twin, EdgeSizing(0.9 * h, twin), EdgeSizing(1.5 * h, twin), one).collapses;
+  CHECK(collapses == together.collapses);
+  CHECK(m.tets == twin.tets);
+  CHECK(m.check_invariants().ok);
+}
+
 TEST_CASE("refinement memories forget what was made with other bounds", "[ops][snapshot]") {
   TetMesh m = test::tet_ball(2);
   const double h = mean_edge(m);

@@ -144,8 +144,9 @@ std::vector<char> ChangeSnapshot::changed_vertices(const TetMesh& mesh) const {
       for (int u : mesh.tets[t]) changed[u] = 1;
   return changed;
 }
-std::vector<char> ChangeSnapshot::stale_stars(const TetMesh& mesh) const {
-  const std::vector<char> changed = changed_vertices(mesh);
+std::vector<char> ChangeSnapshot::stale_stars(const TetMesh& mesh) const { return stale_stars(mesh, changed_vertices(mesh)); }
+
+std::vector<char> ChangeSnapshot::stale_stars(const TetMesh& mesh, const std::vector<char>& changed) {
   std::vector<char> stale = changed;
   for (int t = 0; t < mesh.tet_slots(); ++t) {
     if (!mesh.alive(t)) continue;

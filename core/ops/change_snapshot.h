@@ -33,6 +33,8 @@ class ChangeSnapshot {
   // Per vertex, 1 where anything its star holds changed: the vertex itself, or another vertex of a
   // live tet around it (so the tets, their neighbours and every position in the star are as at take()).
   std::vector<char> stale_stars(const TetMesh& mesh) const;
+  // The same from changed_vertices()'s answer, for callers that need both.
+  static std::vector<char> stale_stars(const TetMesh& mesh, const std::vector<char>& changed);
 
   // The id that a vertex (tet slot) with id `then` at take() has now: the same, or where the one
   // compact() since moved it; -1 if it was dropped, or after more than one compact().

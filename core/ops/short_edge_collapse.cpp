@@ -91,9 +91,12 @@ std::vector<ShortEdge> without_copies(const std::vector<ShortEdge>& found, int n
   return distinct;
 }
 
-std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_length) {
+// The short edges of the tets that hold a flagged vertex (of every tet without flags), each once,
+// in collapse order.
+std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_length, const std::vector<char>* flagged = nullptr) {
   std::vector<ShortEdge> out = scan_live_tets<ShortEdge>(mesh, [&](int t, std::vector<ShortEdge>& found) {
     const Tet& v = mesh.tets[t];
+    if (flagged && !((*flagged)[v[0]] || (*flagged)[v[1]] || (*flagged)[v[2]] || (*flagged)[v[3]])) return;
     for (const auto& e : kTetEdge) {
       double sq;
       if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq))
@@ -103,6 +106,25 @@ std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_le
   std::vector<ShortEdge> distinct = without_copies(out, mesh.num_vertices());
   tbb::parallel_sort(distinct.begin(), distinct.end());
   return distinct;
+}
+
+// The short edges now, from those of an earlier moment (`known`, in collapse order) and the
+// vertices changed since: the known ones with two unchanged ends stand as they were (a lost edge
+// changed the tets around both its ends), and any other short edge has a changed end, so it is in a
+// tet around a changed vertex. The same list as short_edges() over every tet.
+std::vector<ShortEdge> short_edges_since(const TetMesh& mesh, const EdgeSizing& min_length,
+                                         const std::vector<ShortEdge>& known, const std::vector<char>& changed) {
+  std::vector<ShortEdge> kept;
+  kept.reserve(known.size());
+  for (const ShortEdge& e : known)
+    if (!changed[e.edge[0]] && !changed[e.edge[1]]) kept.push_back(e);
+  const std::vector<ShortEdge> fresh = short_edges(mesh, min_length, &changed);
+  std::vector<ShortEdge> all;
+  all.reserve(kept.size() + fresh.size());
+  std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(all));
+  // A kept edge found again (a changed vertex elsewhere in its tet) sits next to its copy.
+  all.erase(std::unique(all.begin(), all.end(), [](const ShortEdge& x, const ShortEdge& y) { return x.edge == y.edge; }), all.end());
+  return all;
 }
 
 }  // namespace
@@ -129,10 +151,23 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
     memory->snapshot.forget();  // made with other bounds: nothing it remembers holds
     memory->refusals.clear();
   }
+  // The short edges as of the last scan and what changed since, when known (else: scan every tet).
+  bool have_known = false;
+  std::vector<ShortEdge> known;
+  std::vector<char> changed_since_known;
   if (memory && memory->snapshot.taken()) {
     // Refusals of the last call whose two stars are as they were then stand from the start (time 0:
     // any touch in this call is later).
-    const std::vector<char> stale = memory->snapshot.stale_stars(mesh);
+    changed_since_known = memory->snapshot.changed_vertices(mesh);
+    const std::vector<char> stale = ChangeSnapshot::stale_stars(mesh, changed_since_known);
+    if (memory->knows_short_edges) {
+      have_known = true;
+      known.reserve(memory->short_edges.size());
+      for (const auto& e : memory->short_edges) {
+        const int a = memory->snapshot.vertex_now(mesh, e.ends[0]), b = memory->snapshot.vertex_now(mesh, e.ends[1]);
+        if (a >= 0 && b >= 0 && a < mesh.num_vertices() && b < mesh.num_vertices()) known.push_back({e.squared_length, {a, b}});
+      }
+    }
     for (const auto& r : memory->refusals) {
       // Ids as they are now (compact() keeps their order, so the lower end stays the lower).
       const int a = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge >> 32));
@@ -143,9 +178,17 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
     s.remembered = static_cast<long long>(refused.size());
   }
   std::vector<int> star;  // the removed end's star, one buffer for every candidate
+  bool ended_known = false;  // the short edges at the end are `known`, with nothing changed since
   for (int pass = 0; pass < o.max_passes; ++pass) {
-    const std::vector<ShortEdge> candidates = short_edges(mesh, min_length);
-    if (candidates.empty()) break;
+    const std::vector<ShortEdge> candidates =
+        have_known ? short_edges_since(mesh, min_length, known, changed_since_known) : short_edges(mesh, min_length);
+    const std::uint64_t scanned_at = clock.now();
+    known = candidates;
+    have_known = true;
+    if (candidates.empty()) {
+      ended_known = true;
+      break;
+    }
     ++s.passes;
     s.short_edges += static_cast<long long>(candidates.size());
     const long long before = s.collapses;
@@ -206,7 +249,11 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       ++(s.*counter);
       refused[key] = {when, counter};
     }
-    if (s.collapses == before) break;
+    if (s.collapses == before) {
+      ended_known = true;
+      break;
+    }
+    changed_since_known = clock.touched_after(scanned_at, mesh.num_vertices());
   }
   if (memory) {
     memory->min_length = min_edge_length;
@@ -217,6 +264,12 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffULL);
       if (clock.untouched_since({a, b}, r.when)) memory->refusals.push_back({key, r.counter});
     }
+    // The short edges at the end: the last scan's, or (after collapses in the last pass allowed)
+    // brought up to date around the vertices they touched.
+    if (have_known && !ended_known) known = short_edges_since(mesh, min_length, known, changed_since_known);
+    memory->knows_short_edges = have_known;
+    memory->short_edges.clear();
+    for (const ShortEdge& e : known) memory->short_edges.push_back({e.squared_length, e.edge});
     memory->snapshot.take(mesh);
   }
   return s;

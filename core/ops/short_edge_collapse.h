@@ -10,6 +10,7 @@
 // When both ends are interior, the direction that leaves the better worst tet is taken.
 //
 // Deterministic: candidates sorted by (length, sorted ids).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -37,14 +38,22 @@ struct ShortEdgeCollapseStats {
 // refusals that still stood when it ended and a snapshot of the mesh then. The next call counts a
 // remembered refusal again without retrying it while neither end's star has changed (a verdict
 // depends on those two stars alone), so its outcome is the same as without the memory.
+// It also keeps the short edges as they were at the end, so that the next call finds them by
+// looking only at the tets around vertices that changed (every other short edge is as it was).
 struct ShortEdgeCollapseMemory {
   struct Refusal {
     std::uint64_t edge;  // lower id << 32 | higher id
     long long ShortEdgeCollapseStats::*counter;
   };
+  struct Edge {
+    double squared_length;
+    std::array<int, 2> ends;  // lower id first
+  };
   ChangeSnapshot snapshot{{kSizeScaleAttribute}};
   double min_length = 0, max_length = 0, min_quality = 0;  // what the refusals were made with
   std::vector<Refusal> refusals;
+  bool knows_short_edges = false;
+  std::vector<Edge> short_edges;  // in collapse order (shortest first, then by ids)
 };
 
 // Throws std::invalid_argument unless 0 < min_edge_length < max_edge_length, both finite.

@@ -32,6 +32,12 @@ class TouchClock {
     return true;
   }
   bool untouched_since(const Tet& t, std::uint64_t when) const { return untouched_since({t[0], t[1], t[2], t[3]}, when); }
+  // Per vertex (0 .. vertices - 1), 1 where it was touched after `when` or is one the clock never saw.
+  std::vector<char> touched_after(std::uint64_t when, int vertices) const {
+    std::vector<char> out(vertices, 1);
+    for (int u = 0; u < vertices && u < static_cast<int>(stamp_.size()); ++u) out[u] = stamp_[u] > when;
+    return out;
+  }
 
  private:
   void stamp(int u) {
