@@ -17,7 +17,9 @@ TEST_CASE("quality smoother: the analytic energy gradient matches central differ
   const std::vector<int> star = m.vertex_star(0);
   for (double exponent : {1.0, 2.0, 3.5}) {
     INFO("exponent " << exponent);
-    const Vec3 g = star_energy_gradient(m, star, 0, exponent);
+    double energy = 0;
+    const Vec3 g = star_energy_gradient(m, star, 0, exponent, &energy);
+    CHECK(energy == star_energy(m, star, 0, m.positions[0], exponent));  // the smoother relies on the same bits
     const double h = 1e-6;
     for (int a = 0; a < 3; ++a) {
       Vec3 xp = m.positions[0], xm = m.positions[0];
@@ -26,6 +28,14 @@ TEST_CASE("quality smoother: the analytic energy gradient matches central differ
       const double fd = (star_energy(m, star, 0, xp, exponent) - star_energy(m, star, 0, xm, exponent)) / (2 * h);
       CHECK(g[a] == Approx(fd).epsilon(1e-5));
     }
+  }
+  // A flat tet in the star: the energy that comes with the gradient is infinite, as star_energy's.
+  {
+    TetMesh flat = m;
+    flat.positions[0] = flat.positions[1];
+    double energy = 0;
+    CHECK_FALSE(star_energy_gradient(flat, star, 0, 2.0, &energy).allFinite());
+    CHECK(std::isinf(energy));
   }
   // At the centre of the regular octahedron the energy is stationary.
   m.positions[0] = Vec3::Zero();

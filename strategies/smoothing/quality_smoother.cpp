@@ -43,10 +43,13 @@ double star_energy(const TetMesh& mesh, const std::vector<int>& star, int v, con
   return e;
 }
 
-Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int v, double exponent) {
+Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int v, double exponent, double* energy) {
   // Per tet, E = r^-p with mean ratio r = 12 (9 V^2)^(1/3) / S (S: sum of squared edge lengths), so
   // dE/dx = -p E (2/3 dV/V - dS/S): one pass over the star instead of six for central differences.
+  // The same pass sums star_energy's terms, from the same r, in the same order: its value to the bit.
   Vec3 g = Vec3::Zero();
+  double e_sum = 0;
+  if (energy) *energy = std::numeric_limits<double>::infinity();
   const Vec3& x = mesh.positions[v];
   for (int t : star) {
     const Tet& tet = mesh.tets[t];
@@ -68,9 +71,12 @@ Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int
       if (j != iv) ds += 2.0 * (x - *q[j]);
     const double r = tet_mean_ratio(v6 / 6.0, s);  // volume and edges as tet_mean_ratio computes them
     if (!(r > 0)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    const double inverse = 1.0 / r;
+    e_sum += exponent == 2.0 ? inverse * inverse : std::pow(inverse, exponent);
     const double e = std::pow(r, -exponent);
     g += -exponent * e * ((2.0 / 3.0) * dv[iv] / v6 - ds / s);
   }
+  if (energy) *energy = e_sum;
   return g;
 }
 
@@ -172,10 +178,9 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     };
     for (int step = 0; step < options_.steps_per_vertex; ++step) {
       const Vec3 x = mesh.positions[v];
-      const double e0 = star_energy(mesh, star, v, x, p_exp);
-      if (!std::isfinite(e0)) break;
-      const Vec3 g = star_energy_gradient(mesh, star, v, p_exp);
-      if (!g.allFinite()) break;
+      double e0;
+      const Vec3 g = star_energy_gradient(mesh, star, v, p_exp, &e0);  // e0: star_energy at x
+      if (!std::isfinite(e0) || !g.allFinite()) break;
       Vec3 dir = -g;
       if (on_boundary) dir -= dir.dot(normal) * normal;  // stay in the tangent plane
       const double len = dir.norm();

@@ -75,7 +75,9 @@ class QualitySmoother : public Smoother {
 // The barrier energy of v's star with v at p: sum of (1/mean_ratio)^exponent, +inf if any tet is not
 // positive.
 double star_energy(const TetMesh& mesh, const std::vector<int>& star, int v, const Vec3& p, double exponent);
-// Its gradient with respect to v's position, at v's current position (NaN if a tet is not positive).
-Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int v, double exponent);
+// Its gradient with respect to v's position, at v's current position (NaN if a tet is not positive),
+// and, if asked, star_energy there (the same value; +inf if a tet is not positive).
+Vec3 star_energy_gradient(const TetMesh& mesh, const std::vector<int>& star, int v, double exponent,
+                          double* energy = nullptr);
 
 }  // namespace advol
