@@ -7,7 +7,7 @@
 
 #include "core/geometry/predicates.h"
 #include "core/ops/boundary_peel.h"
-#include "core/ops/change_snapshot.h"
+#include "core/mesh/change_snapshot.h"
 #include "core/ops/edge_split.h"
 #include "core/ops/longest_edge_bisection.h"
 #include "core/ops/quality_flips.h"

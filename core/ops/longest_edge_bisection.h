@@ -8,7 +8,7 @@
 // Deterministic: ties in length are broken by the sorted vertex ids of the edge; candidates are
 // split in (length descending, ids ascending) order.
 #include "core/mesh/tet_mesh.h"
-#include "core/ops/change_snapshot.h"
+#include "core/mesh/change_snapshot.h"
 #include "core/ops/edge_sizing.h"
 
 namespace advol {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/mesh/tet_mesh.h"
-#include "core/ops/change_snapshot.h"
+#include "core/mesh/change_snapshot.h"
 
 namespace advol {
 

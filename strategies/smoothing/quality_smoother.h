@@ -12,7 +12,7 @@
 
 #include "core/interfaces/mesh_strategies.h"
 #include "core/io/json_options.h"
-#include "core/ops/change_snapshot.h"
+#include "core/mesh/change_snapshot.h"
 
 namespace advol {
 

@@ -1,4 +1,4 @@
-#include "core/ops/change_snapshot.h"
+#include "core/mesh/change_snapshot.h"
 
 #include <cstring>
 
