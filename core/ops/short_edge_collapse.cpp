@@ -150,6 +150,7 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
                  memory->min_quality != o.min_quality)) {
     memory->snapshot.forget();  // made with other bounds: nothing it remembers holds
     memory->refusals.clear();
+    memory->knows_short_edges = false;
   }
   // The short edges as of the last scan and what changed since, when known (else: scan every tet).
   bool have_known = false;

@@ -148,7 +148,7 @@ MoveStats QualitySmoother::smooth(TetMesh& mesh, MoveGuard& guard) {
     if (!(h_edge > 0)) continue;
     const Vec3 visited_at = mesh.positions[v];
     // Set once a trial step lowers the energy: from then on the guard decides, and its verdict
-    // depends on the rest of the mesh, which the signature does not cover.
+    // depends on the rest of the mesh, which the touch times do not cover.
     bool lowered_energy = false;
     if (on_front && options_.front_fairing > 0) {
       const std::vector<int> ring = boundary.boundary_neighbours(v);
