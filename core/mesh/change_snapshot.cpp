@@ -84,12 +84,13 @@ void ChangeSnapshot::take(const TetMesh& mesh) {
   taken_ = true;
 }
 
-int ChangeSnapshot::id_now(const TetMesh& mesh, int then, const std::vector<int>& map) const {
+int ChangeSnapshot::id_now(const TetMesh& mesh, int then, const std::vector<int>& map, int size) const {
   const std::uint64_t compactions = mesh.last_renumbering().count;
+  int now = -1;
   if (!taken_ || then < 0) return -1;
-  if (compactions == compactions_) return then;
-  if (compactions == compactions_ + 1 && then < static_cast<int>(map.size())) return map[then];
-  return -1;
+  if (compactions == compactions_) now = then;
+  else if (compactions == compactions_ + 1 && then < static_cast<int>(map.size())) now = map[then];
+  return now < size ? now : -1;
 }
 
 void ChangeSnapshot::forget() {
@@ -151,7 +152,7 @@ std::vector<char> ChangeSnapshot::stale_stars(const TetMesh& mesh, const std::ve
   for (int t = 0; t < mesh.tet_slots(); ++t) {
     if (!mesh.alive(t)) continue;
     const Tet& v = mesh.tets[t];
-    if (changed[v[0]] || changed[v[1]] || changed[v[2]] || changed[v[3]])
+    if (any_flagged(v, changed))
       for (int u : v) stale[u] = 1;
   }
   return stale;

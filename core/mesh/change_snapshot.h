@@ -15,6 +15,11 @@
 
 namespace advol {
 
+// True if any of the tet's four vertices is flagged (per-vertex flags such as changed_vertices()).
+inline bool any_flagged(const Tet& t, const std::vector<char>& flags) {
+  return flags[t[0]] || flags[t[1]] || flags[t[2]] || flags[t[3]];
+}
+
 class ChangeSnapshot {
  public:
   explicit ChangeSnapshot(std::vector<std::string> vertex_attributes = {}) : attributes_(std::move(vertex_attributes)) {}
@@ -37,12 +42,15 @@ class ChangeSnapshot {
   static std::vector<char> stale_stars(const TetMesh& mesh, const std::vector<char>& changed);
 
   // The id that a vertex (tet slot) with id `then` at take() has now: the same, or where the one
-  // compact() since moved it; -1 if it was dropped, or after more than one compact().
-  int vertex_now(const TetMesh& mesh, int then) const { return id_now(mesh, then, mesh.last_renumbering().vertices); }
-  int tet_now(const TetMesh& mesh, int then) const { return id_now(mesh, then, mesh.last_renumbering().tets); }
+  // compact() since moved it; -1 if it was dropped, is out of the mesh's range, or after more than
+  // one compact().
+  int vertex_now(const TetMesh& mesh, int then) const {
+    return id_now(mesh, then, mesh.last_renumbering().vertices, mesh.num_vertices());
+  }
+  int tet_now(const TetMesh& mesh, int then) const { return id_now(mesh, then, mesh.last_renumbering().tets, mesh.tet_slots()); }
 
  private:
-  int id_now(const TetMesh& mesh, int then, const std::vector<int>& map) const;
+  int id_now(const TetMesh& mesh, int then, const std::vector<int>& map, int size) const;
   std::vector<const std::vector<double>*> attribute_arrays(const TetMesh& mesh) const;
   std::vector<std::uint64_t> vertex_fingerprints(const TetMesh& mesh) const;  // 0 for dead vertices
   static std::uint64_t tet_fingerprint(const Tet& vertices, const Tet& neighbours);  // never 0

@@ -59,8 +59,7 @@ LongestEdgeStats longest_edge_bisection(TetMesh& mesh, const EdgeSizing& sizing,
   if (memory && memory->snapshot.taken() && memory->none_left && memory->max_length == max_edge_length) {
     const std::vector<char> changed = memory->snapshot.changed_vertices(mesh);
     listed = scan_live_tets<int>(mesh, [&](int t, std::vector<int>& found) {
-      const Tet& v = mesh.tets[t];
-      if (changed[v[0]] || changed[v[1]] || changed[v[2]] || changed[v[3]]) found.push_back(t);
+      if (any_flagged(mesh.tets[t], changed)) found.push_back(t);
     });
     scan_all = false;
   }

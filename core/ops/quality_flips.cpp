@@ -177,9 +177,8 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o, Qu
     const std::vector<char> stale = memory->snapshot.stale_stars(mesh);
     for (int then : memory->fruitless) {
       const int t = memory->snapshot.tet_now(mesh, then);  // compact() may have moved it
-      if (t < 0 || t >= mesh.tet_slots() || !mesh.alive(t)) continue;
-      const Tet& v = mesh.tets[t];
-      if (!stale[v[0]] && !stale[v[1]] && !stale[v[2]] && !stale[v[3]]) {
+      if (t < 0 || !mesh.alive(t)) continue;
+      if (!any_flagged(mesh.tets[t], stale)) {
         failed_at[t] = 0;
         ++s.remembered;
       }

@@ -96,7 +96,7 @@ std::vector<ShortEdge> without_copies(const std::vector<ShortEdge>& found, int n
 std::vector<ShortEdge> short_edges(const TetMesh& mesh, const EdgeSizing& min_length, const std::vector<char>* flagged = nullptr) {
   std::vector<ShortEdge> out = scan_live_tets<ShortEdge>(mesh, [&](int t, std::vector<ShortEdge>& found) {
     const Tet& v = mesh.tets[t];
-    if (flagged && !((*flagged)[v[0]] || (*flagged)[v[1]] || (*flagged)[v[2]] || (*flagged)[v[3]])) return;
+    if (flagged && !any_flagged(v, *flagged)) return;
     for (const auto& e : kTetEdge) {
       double sq;
       if (is_short(mesh, v[e[0]], v[e[1]], min_length, &sq))
@@ -166,14 +166,14 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       known.reserve(memory->short_edges.size());
       for (const auto& e : memory->short_edges) {
         const int a = memory->snapshot.vertex_now(mesh, e.ends[0]), b = memory->snapshot.vertex_now(mesh, e.ends[1]);
-        if (a >= 0 && b >= 0 && a < mesh.num_vertices() && b < mesh.num_vertices()) known.push_back({e.squared_length, {a, b}});
+        if (a >= 0 && b >= 0) known.push_back({e.squared_length, {a, b}});
       }
     }
     for (const auto& r : memory->refusals) {
       // Ids as they are now (compact() keeps their order, so the lower end stays the lower).
       const int a = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge >> 32));
       const int b = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge & 0xffffffffULL));
-      if (a < 0 || b < 0 || a >= mesh.num_vertices() || b >= mesh.num_vertices() || stale[a] || stale[b]) continue;
+      if (a < 0 || b < 0 || stale[a] || stale[b]) continue;
       refused[static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b)] = {0, r.counter};
     }
     s.remembered = static_cast<long long>(refused.size());
