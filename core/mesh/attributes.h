@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh/renumber.h"
+
 namespace advol {
 
 class AttributeStore {
@@ -45,12 +47,7 @@ class AttributeStore {
   }
   // Keep element old_index at new position map[old_index]; map[i] < 0 drops element i.
   void remap(const std::vector<int>& map, size_t new_size) {
-    for (auto& [name, values] : arrays_) {
-      std::vector<double> kept(new_size, 0.0);
-      for (size_t i = 0; i < map.size() && i < values.size(); ++i)
-        if (map[i] >= 0) kept[map[i]] = values[i];
-      values.swap(kept);
-    }
+    for (auto& [name, values] : arrays_) values = renumbered(values, map, new_size, 0.0);
     size_ = new_size;
   }
 

@@ -29,14 +29,6 @@ std::uint64_t fingerprint_bits(double x) {
 // so no reordering of the same words collides).
 constexpr std::uint64_t kLane[3] = {0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL};
 
-// old -> new ids applied to fingerprints by old id; ids nothing maps to get 0, which no live element has.
-std::vector<std::uint64_t> renumbered(const std::vector<std::uint64_t>& prints, const std::vector<int>& map, int size) {
-  std::vector<std::uint64_t> out(size, 0);
-  for (size_t i = 0; i < prints.size() && i < map.size(); ++i)
-    if (map[i] >= 0 && map[i] < size) out[map[i]] = prints[i];
-  return out;
-}
-
 }  // namespace
 
 std::uint64_t ChangeSnapshot::tet_fingerprint(const Tet& v, const Tet& neighbours) {
@@ -105,10 +97,11 @@ std::vector<char> ChangeSnapshot::changed_vertices(const TetMesh& mesh) const {
   if (!taken_ || compactions > compactions_ + 1 || compactions < compactions_) return std::vector<char>(n, 1);
   // Across one compact(), the fingerprints move to the new ids (they hold no ids themselves).
   const bool follow = compactions == compactions_ + 1;
+  // Fingerprints by old id moved to the new ids; ids nothing maps to get 0, which no live element has.
   const std::vector<std::uint64_t> then_vertices =
-      follow ? renumbered(vertex_prints_, mesh.last_renumbering().vertices, n) : std::vector<std::uint64_t>();
+      follow ? renumbered(vertex_prints_, mesh.last_renumbering().vertices, n, std::uint64_t{0}) : std::vector<std::uint64_t>();
   const std::vector<std::uint64_t> then_tets =
-      follow ? renumbered(tet_prints_, mesh.last_renumbering().tets, slots) : std::vector<std::uint64_t>();
+      follow ? renumbered(tet_prints_, mesh.last_renumbering().tets, slots, std::uint64_t{0}) : std::vector<std::uint64_t>();
   const std::vector<std::uint64_t>& old_vertices = follow ? then_vertices : vertex_prints_;
   const std::vector<std::uint64_t>& old_tets = follow ? then_tets : tet_prints_;
 

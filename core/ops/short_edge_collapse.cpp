@@ -127,6 +127,117 @@ std::vector<ShortEdge> short_edges_since(const TetMesh& mesh, const EdgeSizing& 
   return all;
 }
 
+// A refused collapse: when it was tried and which counter its refusal went to. Keyed by
+// lower id << 32 | higher id.
+struct Refused {
+  std::uint64_t when;
+  long long ShortEdgeCollapseStats::*counter;
+};
+using RefusedEdges = std::unordered_map<std::uint64_t, Refused>;
+
+std::uint64_t edge_key(int a, int b) { return static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b); }
+
+// What a ShortEdgeCollapseMemory tells a new call.
+struct Recalled {
+  bool have_known = false;  // the short edges as of the last scan are `known`
+  std::vector<ShortEdge> known;
+  std::vector<char> changed_since_known;
+  RefusedEdges refused;
+};
+
+Recalled recall(ShortEdgeCollapseMemory* memory, const TetMesh& mesh, double min_edge_length,
+                double max_edge_length, double min_quality) {
+  Recalled r;
+  if (!memory) return r;
+  if (memory->min_length != min_edge_length || memory->max_length != max_edge_length ||
+      memory->min_quality != min_quality) {
+    memory->snapshot.forget();  // made with other bounds: nothing it remembers holds
+    memory->refusals.clear();
+    memory->knows_short_edges = false;
+  }
+  if (!memory->snapshot.taken()) return r;
+  // Refusals of the last call whose two stars are as they were then stand from the start (time 0:
+  // any touch in this call is later).
+  r.changed_since_known = memory->snapshot.changed_vertices(mesh);
+  const std::vector<char> stale = ChangeSnapshot::stale_stars(mesh, r.changed_since_known);
+  if (memory->knows_short_edges) {
+    r.have_known = true;
+    r.known.reserve(memory->short_edges.size());
+    for (const auto& e : memory->short_edges) {
+      const int a = memory->snapshot.vertex_now(mesh, e.ends[0]), b = memory->snapshot.vertex_now(mesh, e.ends[1]);
+      if (a >= 0 && b >= 0) r.known.push_back({e.squared_length, {a, b}});
+    }
+  }
+  for (const auto& refusal : memory->refusals) {
+    // Ids as they are now (compact() keeps their order, so the lower end stays the lower).
+    const int a = memory->snapshot.vertex_now(mesh, static_cast<int>(refusal.edge >> 32));
+    const int b = memory->snapshot.vertex_now(mesh, static_cast<int>(refusal.edge & 0xffffffffULL));
+    if (a < 0 || b < 0 || stale[a] || stale[b]) continue;
+    r.refused[edge_key(a, b)] = {0, refusal.counter};
+  }
+  return r;
+}
+
+// Collapses a-b (a < b) in the direction whose worst new tet is best, if any keeps the boundary,
+// the bounds and the manifold. Returns nullptr when it collapsed, else the counter of the refusal.
+long long ShortEdgeCollapseStats::*try_collapse(TetMesh& mesh, int a, int b, const std::vector<char>& on_boundary,
+                                                const EdgeSizing& max_length, double min_quality, TouchClock& clock,
+                                                std::vector<int>& star) {
+  const bool a_boundary = on_boundary[a], b_boundary = on_boundary[b];
+  // (keep, remove) directions that leave the boundary alone: only an interior vertex goes.
+  std::vector<std::array<int, 2>> directions;
+  if (!b_boundary) directions.push_back({a, b});
+  if (!a_boundary) directions.push_back({b, a});
+  // Geometry first (cheap), then the link condition (costly) for the best plan only.
+  struct Ranked { double worst; std::array<int, 2> direction; CollapsePlan plan; };
+  std::vector<Ranked> acceptable;
+  OpRefusal last_refusal = OpRefusal::kNone;
+  bool too_long = false;
+  for (const auto& d : directions) {
+    mesh.vertex_star(d[1], star);
+    if (collapse_too_long(mesh, d[0], d[1], max_length, star)) { too_long = true; continue; }
+    CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0}, star);
+    if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
+    const double worst = planned_worst(mesh, plan);
+    if (worst < std::min(replaced_worst(mesh, plan), min_quality)) continue;
+    acceptable.push_back({worst, d, std::move(plan)});
+  }
+  // Best first; on a tie the first direction, as before the split into two phases.
+  std::stable_sort(acceptable.begin(), acceptable.end(),
+                   [](const Ranked& x, const Ranked& y) { return x.worst > y.worst; });
+  const auto winner = std::find_if(acceptable.begin(), acceptable.end(), [&](const Ranked& r) {
+    return collapse_keeps_manifold(mesh, r.direction[0], r.direction[1], r.plan);
+  });
+  if (winner != acceptable.end()) {
+    clock.touch(mesh, winner->plan.old_tets);
+    apply_edge_collapse(mesh, winner->plan);
+    return nullptr;
+  }
+  if (!acceptable.empty()) return &ShortEdgeCollapseStats::refused_topology;
+  if (too_long) return &ShortEdgeCollapseStats::refused_length;
+  if (last_refusal == OpRefusal::kWouldInvert) return &ShortEdgeCollapseStats::refused_inversion;
+  if (last_refusal != OpRefusal::kNone) return &ShortEdgeCollapseStats::refused_topology;
+  return &ShortEdgeCollapseStats::refused_quality;
+}
+
+// Keeps, for the next call, the bounds, the refusals that still stand and the short edges at the end.
+void remember(ShortEdgeCollapseMemory& memory, const TetMesh& mesh, double min_edge_length, double max_edge_length,
+              double min_quality, const RefusedEdges& refused, const TouchClock& clock, bool knows_short_edges,
+              const std::vector<ShortEdge>& short_edges) {
+  memory.min_length = min_edge_length;
+  memory.max_length = max_edge_length;
+  memory.min_quality = min_quality;
+  memory.refusals.clear();
+  for (const auto& [key, r] : refused) {
+    const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffULL);
+    if (clock.untouched_since({a, b}, r.when)) memory.refusals.push_back({key, r.counter});
+  }
+  memory.knows_short_edges = knows_short_edges;
+  memory.short_edges.clear();
+  for (const ShortEdge& e : short_edges) memory.short_edges.push_back({e.squared_length, e.edge});
+  memory.snapshot.take(mesh);
+}
+
 }  // namespace
 
 ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, double min_edge_length, double max_edge_length,
@@ -144,48 +255,17 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
   // An edge whose collapse was refused is tried again only once a collapse touched one of its ends
   // (the verdict depends on the two stars alone); until then the same refusal is counted again.
   TouchClock clock(mesh.num_vertices());
-  struct Refused { std::uint64_t when; long long ShortEdgeCollapseStats::*counter; };
-  std::unordered_map<std::uint64_t, Refused> refused;
-  if (memory && (memory->min_length != min_edge_length || memory->max_length != max_edge_length ||
-                 memory->min_quality != o.min_quality)) {
-    memory->snapshot.forget();  // made with other bounds: nothing it remembers holds
-    memory->refusals.clear();
-    memory->knows_short_edges = false;
-  }
   // The short edges as of the last scan and what changed since, when known (else: scan every tet).
-  bool have_known = false;
-  std::vector<ShortEdge> known;
-  std::vector<char> changed_since_known;
-  if (memory && memory->snapshot.taken()) {
-    // Refusals of the last call whose two stars are as they were then stand from the start (time 0:
-    // any touch in this call is later).
-    changed_since_known = memory->snapshot.changed_vertices(mesh);
-    const std::vector<char> stale = ChangeSnapshot::stale_stars(mesh, changed_since_known);
-    if (memory->knows_short_edges) {
-      have_known = true;
-      known.reserve(memory->short_edges.size());
-      for (const auto& e : memory->short_edges) {
-        const int a = memory->snapshot.vertex_now(mesh, e.ends[0]), b = memory->snapshot.vertex_now(mesh, e.ends[1]);
-        if (a >= 0 && b >= 0) known.push_back({e.squared_length, {a, b}});
-      }
-    }
-    for (const auto& r : memory->refusals) {
-      // Ids as they are now (compact() keeps their order, so the lower end stays the lower).
-      const int a = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge >> 32));
-      const int b = memory->snapshot.vertex_now(mesh, static_cast<int>(r.edge & 0xffffffffULL));
-      if (a < 0 || b < 0 || stale[a] || stale[b]) continue;
-      refused[static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b)] = {0, r.counter};
-    }
-    s.remembered = static_cast<long long>(refused.size());
-  }
+  Recalled r = recall(memory, mesh, min_edge_length, max_edge_length, o.min_quality);
+  if (memory && memory->snapshot.taken()) s.remembered = static_cast<long long>(r.refused.size());
   std::vector<int> star;  // the removed end's star, one buffer for every candidate
   bool ended_known = false;  // the short edges at the end are `known`, with nothing changed since
   for (int pass = 0; pass < o.max_passes; ++pass) {
-    const std::vector<ShortEdge> candidates =
-        have_known ? short_edges_since(mesh, min_length, known, changed_since_known) : short_edges(mesh, min_length);
+    const std::vector<ShortEdge> candidates = r.have_known ? short_edges_since(mesh, min_length, r.known, r.changed_since_known)
+                                                           : short_edges(mesh, min_length);
     const std::uint64_t scanned_at = clock.now();
-    known = candidates;
-    have_known = true;
+    r.known = candidates;
+    r.have_known = true;
     if (candidates.empty()) {
       ended_known = true;
       break;
@@ -199,79 +279,32 @@ ShortEdgeCollapseStats collapse_short_edges(TetMesh& mesh, const EdgeSizing& min
       const int a = c.edge[0], b = c.edge[1];
       if (mesh.vertex_tet[a] == kNoTet || mesh.vertex_tet[b] == kNoTet) continue;  // removed this pass
       if (!is_short(mesh, a, b, min_length)) continue;
-      const bool a_boundary = on_boundary[a], b_boundary = on_boundary[b];
-      if (a_boundary && b_boundary) { ++s.skipped_boundary; continue; }
-      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-      if (const auto it = refused.find(key); it != refused.end() && clock.untouched_since({a, b}, it->second.when)) {
+      if (on_boundary[a] && on_boundary[b]) { ++s.skipped_boundary; continue; }
+      const std::uint64_t key = edge_key(a, b);
+      if (const auto it = r.refused.find(key); it != r.refused.end() && clock.untouched_since({a, b}, it->second.when)) {
         ++(s.*(it->second.counter));
         continue;
       }
       const std::uint64_t when = clock.now();
-      // (keep, remove) directions that leave the boundary alone: only an interior vertex goes.
-      std::vector<std::array<int, 2>> directions;
-      if (!b_boundary) directions.push_back({a, b});
-      if (!a_boundary) directions.push_back({b, a});
-      // Geometry first (cheap), then the link condition (costly) for the best plan only.
-      struct Ranked { double worst; std::array<int, 2> direction; CollapsePlan plan; };
-      std::vector<Ranked> acceptable;
-      OpRefusal last_refusal = OpRefusal::kNone;
-      bool too_long = false;
-      for (const auto& d : directions) {
-        mesh.vertex_star(d[1], star);
-        if (collapse_too_long(mesh, d[0], d[1], max_length, star)) { too_long = true; continue; }
-        CollapsePlan plan = plan_edge_collapse_geometry(mesh, d[0], d[1], {on_boundary[d[0]] != 0, on_boundary[d[1]] != 0}, star);
-        if (!plan.feasible()) { last_refusal = plan.refusal; continue; }
-        const double worst = planned_worst(mesh, plan);
-        if (worst < std::min(replaced_worst(mesh, plan), o.min_quality)) continue;
-        acceptable.push_back({worst, d, std::move(plan)});
-      }
-      // Best first; on a tie the first direction, as before the split into two phases.
-      std::stable_sort(acceptable.begin(), acceptable.end(),
-                       [](const Ranked& x, const Ranked& y) { return x.worst > y.worst; });
-      const auto winner = std::find_if(acceptable.begin(), acceptable.end(), [&](const Ranked& r) {
-        return collapse_keeps_manifold(mesh, r.direction[0], r.direction[1], r.plan);
-      });
-      if (winner != acceptable.end()) {
-        clock.touch(mesh, winner->plan.old_tets);
-        apply_edge_collapse(mesh, winner->plan);
+      const auto refusal = try_collapse(mesh, a, b, on_boundary, max_length, o.min_quality, clock, star);
+      if (!refusal) {
         ++s.collapses;
         continue;
       }
-      long long ShortEdgeCollapseStats::*counter = &ShortEdgeCollapseStats::refused_quality;
-      if (!acceptable.empty()) {
-        counter = &ShortEdgeCollapseStats::refused_topology;
-      } else if (too_long) {
-        counter = &ShortEdgeCollapseStats::refused_length;
-      } else if (last_refusal == OpRefusal::kWouldInvert) {
-        counter = &ShortEdgeCollapseStats::refused_inversion;
-      } else if (last_refusal != OpRefusal::kNone) {
-        counter = &ShortEdgeCollapseStats::refused_topology;
-      }
-      ++(s.*counter);
-      refused[key] = {when, counter};
+      ++(s.*refusal);
+      r.refused[key] = {when, refusal};
     }
     if (s.collapses == before) {
       ended_known = true;
       break;
     }
-    changed_since_known = clock.touched_after(scanned_at, mesh.num_vertices());
+    r.changed_since_known = clock.touched_after(scanned_at, mesh.num_vertices());
   }
   if (memory) {
-    memory->min_length = min_edge_length;
-    memory->max_length = max_edge_length;
-    memory->min_quality = o.min_quality;
-    memory->refusals.clear();
-    for (const auto& [key, r] : refused) {
-      const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffULL);
-      if (clock.untouched_since({a, b}, r.when)) memory->refusals.push_back({key, r.counter});
-    }
     // The short edges at the end: the last scan's, or (after collapses in the last pass allowed)
     // brought up to date around the vertices they touched.
-    if (have_known && !ended_known) known = short_edges_since(mesh, min_length, known, changed_since_known);
-    memory->knows_short_edges = have_known;
-    memory->short_edges.clear();
-    for (const ShortEdge& e : known) memory->short_edges.push_back({e.squared_length, e.edge});
-    memory->snapshot.take(mesh);
+    if (r.have_known && !ended_known) r.known = short_edges_since(mesh, min_length, r.known, r.changed_since_known);
+    remember(*memory, mesh, min_edge_length, max_edge_length, o.min_quality, r.refused, clock, r.have_known, r.known);
   }
   return s;
 }

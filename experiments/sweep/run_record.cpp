@@ -67,10 +67,10 @@ std::string now_utc_iso8601() {
   const long ms = static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000);
   std::tm tm{};
   ::gmtime_r(&t, &tm);
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", tm.tm_year + 1900, tm.tm_mon + 1,
-                tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
-  return buffer;
+  char seconds[32];  // strftime bounds the date's fields, which snprintf's %d could not promise
+  std::strftime(seconds, sizeof seconds, "%Y-%m-%dT%H:%M:%S", &tm);
+  const char millis[] = {'.', char('0' + ms / 100), char('0' + ms / 10 % 10), char('0' + ms % 10), 'Z', '\0'};
+  return std::string(seconds) + millis;
 }
 
 std::string host_name() {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/advance/fronts.h"
+#include "core/mesh/renumber.h"
 #include "core/ops/local_topology.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
@@ -96,15 +97,14 @@ bool star_is_good(const TetMesh& mesh, const std::vector<int>& star, double thre
 void QualitySmoother::follow_renumbering(const TetMesh& mesh) {
   const TetMesh::Renumbering& r = mesh.last_renumbering();
   if (r.count == compactions_seen_) return;
-  std::vector<std::uint64_t> settled(mesh.num_vertices(), kNeverSettled), touched(mesh.num_vertices(), 0);
-  if (r.count == compactions_seen_ + 1)  // one compact() since the last pass: the times move with the ids
-    for (size_t v = 0; v < r.vertices.size() && v < settled_at_.size(); ++v)
-      if (r.vertices[v] >= 0 && r.vertices[v] < mesh.num_vertices()) {
-        settled[r.vertices[v]] = settled_at_[v];
-        touched[r.vertices[v]] = touched_at_[v];
-      }
-  settled_at_.swap(settled);  // after more than one (another mesh): nothing is known
-  touched_at_.swap(touched);
+  const size_t n = mesh.num_vertices();
+  if (r.count == compactions_seen_ + 1) {  // one compact() since the last pass: the times move with the ids
+    settled_at_ = renumbered(settled_at_, r.vertices, n, kNeverSettled);
+    touched_at_ = renumbered(touched_at_, r.vertices, n, std::uint64_t{0});
+  } else {  // after more than one (another mesh): nothing is known
+    settled_at_.assign(n, kNeverSettled);
+    touched_at_.assign(n, 0);
+  }
   compactions_seen_ = r.count;
 }
 
