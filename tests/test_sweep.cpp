@@ -408,6 +408,17 @@ TEST_CASE("the shipped sweeps: thesis tables on 35 models, every registered smoo
   for (const auto& c : smoothers.cells) refinements.insert(c.config["refinement"]["name"].get<std::string>());
   CHECK(refinements == std::set<std::string>{"longest_edge", "split_collapse"});
   CHECK(smoothers.cells.size() == 14 * registered.size() * refinements.size());
+  // The quality x split_collapse cells are the default config at the sweep's edge length, so the table's
+  // default row measures what `advol mesh --config configs/default.json` runs.
+  nlohmann::json default_at_sweep_length = parse_mesh_config(load_json_file(test::source_path("configs/default.json"))).resolved();
+  std::size_t default_cells = 0;
+  for (const auto& c : smoothers.cells) {
+    if (c.config["smoother"]["name"] != "quality" || c.config["refinement"]["name"] != "split_collapse") continue;
+    default_at_sweep_length["target_edge_length"] = c.config["target_edge_length"];
+    CHECK(c.config == default_at_sweep_length);
+    ++default_cells;
+  }
+  CHECK(default_cells == 14);
 
   const Sweep sizing = load_sweep(test::source_path("configs/sweeps/sizing.json"));
   std::set<std::string> sizings;
