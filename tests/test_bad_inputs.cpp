@@ -427,6 +427,8 @@ TEST_CASE("malformed configs: exit 2 and one line naming the config or the key, 
                "retry_on_stall[1].target_edge_length", "a retry may change only advance, start_shape, smoother and refinement");
   refused_file("retry_bad_value.json", R"({"retry_on_stall": [{"advance": {"speed_factor": 7}}]})",
                "retry_on_stall[0]: advance.speed_factor", "is not in [0.001, 1]");
+  refused_file("coarse_below_one.json", R"({"advance": {"coarse_factor": 0.5}})", "advance.coarse_factor",
+               "is not in [1, 8]");
   refused_file("toward_after_freeze.json",
                R"({"advance": {"toward_target_after_stalled": 5, "freeze_after_stalled_iterations": 5}})",
                "advance.toward_target_after_stalled", "must be below advance.freeze_after_stalled_iterations (5)");

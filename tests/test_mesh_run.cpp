@@ -118,6 +118,42 @@ TEST_CASE("the thickness sizing lets the front into the ant's legs, which a unif
   }
 }
 
+TEST_CASE("coarse to fine advances at twice l, then refines M to l and finishes the advance at l", "[mesh]") {
+  test::TempDir dir;
+  const std::string out = dir.file("sphere.mesh");
+  const double l_fraction = 0.06;
+  const int code = test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out + "' --config '" +
+                                   test::source_path("configs/default.json") + "' --set target_edge_length=" +
+                                   std::to_string(l_fraction) +
+                                   " --set advance.coarse_factor=2 --set limits.timeout_seconds=300 --quiet",
+                                   dir.file("log.txt"));
+  REQUIRE(code == 0);
+  check_output_mesh(out);
+  const auto summary = read_json(dir.file("sphere.summary.json"));
+  CHECK(summary["scaled_jacobian"]["min"].get<double>() >= 0.2);
+  CHECK(summary["min_dihedral_deg"].get<double>() >= 15.0);
+  CHECK(read_json(dir.file("sphere.config.json"))["advance"]["coarse_factor"].get<double>() == 2.0);
+  // The loop's tet counts: coarse rows, then one jump by the refinement to l (splitting every edge
+  // of a tet makes 8), then fine rows to the end.
+  std::vector<long long> tets;
+  std::ifstream metrics(dir.file("sphere.metrics.jsonl"));
+  for (std::string line; std::getline(metrics, line);) tets.push_back(nlohmann::json::parse(line)["tets"].get<long long>());
+  REQUIRE(tets.size() >= 3);
+  int jumps = 0;
+  for (size_t i = 1; i < tets.size(); ++i) jumps += tets[i] > 4 * tets[i - 1];
+  CHECK(jumps == 1);
+  // The output's edges are at l, not at the loop's 2 l.
+  const TetMesh m = read_tet_mesh(out);
+  std::vector<double> lengths;
+  for (const auto& t : m.tets)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) lengths.push_back((m.positions[t[a]] - m.positions[t[b]]).norm());
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  const double l = l_fraction * summary["target"]["diagonal"].get<double>();
+  CHECK(lengths[lengths.size() / 2] > 0.75 * l);
+  CHECK(lengths[lengths.size() / 2] < 1.25 * l);
+}
+
 TEST_CASE("the thesis pipeline (configs/thesis.json) converges on the sphere", "[mesh]") {
   // Issue 3's acceptance run is at the thesis's l = 2% (18 s in Release); l = 4% takes the same
   // path (laplacian, thesis_red on the active front, 0.99 x distance) in a few seconds.

@@ -32,8 +32,10 @@ TEST_CASE("a retry's patch merges into the config, and a patch naming another st
   CHECK(parse_mesh_config(base.resolved()).retry_on_stall == base.retry_on_stall);
   // The default config's retries parse against it.
   const MeshConfig defaults = parse_mesh_config(default_mesh_config_json());
-  CHECK(defaults.retry_on_stall.size() == 2);
-  for (const auto& patch : defaults.retry_on_stall) CHECK_NOTHROW(patched_mesh_config(defaults, patch));
+  CHECK(defaults.retry_on_stall.size() == 3);
+  CHECK(defaults.coarse_factor == 2.0);
+  // Coarse to fine is the first attempt's alone: a stalled run is retried at l.
+  for (const auto& patch : defaults.retry_on_stall) CHECK(patched_mesh_config(defaults, patch).coarse_factor == 1.0);
 }
 
 TEST_CASE("a converged attempt is kept over a stalled one, and of stalled ones the one with less left away from T", "[config]") {

@@ -68,6 +68,22 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
   return stats;
 }
 
+// The loop's options under coarse to fine: every length the advance is judged by, coarse_factor times l.
+AdvanceOptions coarse_loop_options(const AdvanceOptions& o) {
+  AdvanceOptions loop = o;
+  loop.target_edge_length *= o.coarse_factor;
+  loop.inactive_threshold *= o.coarse_factor;
+  loop.max_step *= o.coarse_factor;
+  return loop;
+}
+
+// Sets every vertex's local length to the sizing field's value where the vertex is (null: 1), as
+// the fine sizing takes over from the coarse one.
+void reset_sizing(TetMesh& mesh, const SizingField* sizing) {
+  std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) scale[v] = sizing ? sizing->scale_at(mesh.positions[v]) : 1.0;
+}
+
 // Lowers every vertex's local length to the sizing field's value where the vertex now is.
 void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
   std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
@@ -83,16 +99,43 @@ void record_stage(AdvanceResult& result, const char* stage) {
 }  // namespace
 
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, IterationObserver* observer) {
+  bool coarse_phase = o.coarse_factor > 1;
+  AdvanceOptions loop = coarse_phase ? coarse_loop_options(o) : o;  // the loop's lengths, now
+  const SizingField* loop_sizing = coarse_phase ? in.coarse_sizing : in.sizing;
   const auto t_start = Clock::now();
   AdvanceResult result;
   result.mesh = in.start.build(in.seed, in.start_diagonal);
   TetMesh& mesh = result.mesh;
   MoveGuard guard(mesh, in.target, in.target_tree, o.target_edge_length, o.guard);
-  const ActivityOptions activity_options{o.inactive_threshold, o.field_tolerance};
+  ActivityOptions activity_options{loop.inactive_threshold, loop.field_tolerance};
   in.smoother.attach_target(&in.queries.closest);
 
   auto smooth = [&](int passes, MoveStats& stats) {
     for (int k = 0; k < passes; ++k) stats += in.smoother.smooth(mesh, guard);
+  };
+
+  // Coarse to fine: when the coarse loop has no front left, M is refined to l and the loop goes on at
+  // l, so the vertices the coarse d left short of T advance the rest of the way under the guard.
+  double switch_seconds = 0;  // that refinement's time, reported with the next iteration's
+  auto switch_to_fine = [&] {
+    const auto t0 = Clock::now();
+    coarse_phase = false;
+    loop = o;
+    loop_sizing = in.sizing;
+    activity_options = ActivityOptions{o.inactive_threshold, o.field_tolerance};
+    reset_sizing(mesh, in.sizing);
+    in.refinement.refine(mesh, o.target_edge_length);
+    mesh.compact();
+    guard.rebuild();
+    MoveStats spread;  // the new vertices spread; not an iteration's moves
+    smooth(o.smoothing_after_refine, spread);
+    // Stalls counted at k l say nothing about l: every vertex gets its chance again.
+    for (const char* name : {kStalledIterations, "best_distance"})
+      if (mesh.vertex_attributes.find(name)) {
+        std::vector<double>& a = mesh.vertex_attributes.get_or_add(name);
+        std::fill(a.begin(), a.end(), 0.0);
+      }
+    switch_seconds = since(t0);
   };
 
   result.stop_reason = "iteration cap";
@@ -105,7 +148,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options);
     if (const std::vector<double>* was_active = mesh.vertex_attributes.find("active");
         was_active && o.reactivation_factor > 1) {
-      const double reactivation_distance = o.reactivation_factor * o.inactive_threshold;
+      const double reactivation_distance = loop.reactivation_factor * loop.inactive_threshold;
       const EdgeSizing local(1.0, mesh);  // d is scaled by the local length (classify_activity)
       for (int v : guard.boundary().boundary_vertices())
         if (activity[v].active && (*was_active)[v] == 0 &&
@@ -124,7 +167,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       std::vector<double>* anchor[3] = {&mesh.vertex_attributes.get_or_add("progress_anchor_x"),
                                         &mesh.vertex_attributes.get_or_add("progress_anchor_y"),
                                         &mesh.vertex_attributes.get_or_add("progress_anchor_z")};
-      const double travel = 0.25 * o.target_edge_length;
+      const double travel = 0.25 * loop.target_edge_length;
       for (int v = 0; v < mesh.num_vertices(); ++v) {
         if (!activity[v].active) continue;
         const Vec3 at((*anchor[0])[v], (*anchor[1])[v], (*anchor[2])[v]);
@@ -153,6 +196,11 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       active[v] = activity[v].active ? 1.0 : 0.0;
       distance[v] = activity[v].distance;
     }
+    if (fronts.empty() && coarse_phase) {
+      switch_to_fine();
+      --it;  // the iteration starts again at l
+      continue;
+    }
     if (fronts.empty()) {
       result.converged = true;
       result.stop_reason = "converged";
@@ -160,7 +208,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       break;
     }
     const MoveGuard::Refusals refused_before = guard.refusals();
-    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, in.queries.closest, o);
+    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, in.queries.closest, loop);
     rep.advance_refusals = guard.refusals() - refused_before;
     rep.seconds.advance = since(t);
 
@@ -175,11 +223,12 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     rep.seconds.advance += since(t);
 
     t = Clock::now();
-    if (in.sizing) apply_sizing(mesh, *in.sizing);
-    rep.refine = in.refinement.refine(mesh, o.target_edge_length);
+    if (loop_sizing) apply_sizing(mesh, *loop_sizing);
+    rep.refine = in.refinement.refine(mesh, loop.target_edge_length);
     mesh.compact();
     guard.rebuild();
-    rep.seconds.refine = since(t);
+    rep.seconds.refine = since(t) + switch_seconds;
+    switch_seconds = 0;
 
     t = Clock::now();
     smooth(o.smoothing_after_refine, rep.smooth_moves);

@@ -29,6 +29,10 @@ struct AdvanceOptions {
   double speed_factor = 0.5;       // step = speed_factor * distance ...
   double max_step = 0;             // ... capped at this absolute length
   double max_step_local = 0;       // ... and at this fraction of the vertex's mean edge length (0: off)
+  // Coarse to fine: the loop advances with target length, d and step cap all coarse_factor times
+  // larger (and AdvanceInputs::coarse_sizing), then M is refined to l and its boundary projected onto
+  // T before the end-of-run stages, which all work at l. 1: off (the thesis's single scale).
+  double coarse_factor = 1;
   // A front vertex that makes no progress (its distance to T does not shrink by 1% and it does not
   // travel l/4) this many iterations in a row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
   // forever. 0 = never (the thesis's behaviour).
@@ -174,6 +178,9 @@ struct AdvanceInputs {
   // Local target lengths inside T; null: l everywhere. Each iteration every vertex's "size_scale"
   // drops to the field's value at its position (it never grows back: splits interpolate it).
   const SizingField* sizing = nullptr;
+  // The loop's sizing when AdvanceOptions::coarse_factor > 1: relative to coarse_factor * l, with the
+  // same absolute floor (null: coarse_factor * l everywhere). `sizing` takes over after the loop.
+  const SizingField* coarse_sizing = nullptr;
 };
 
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& options,

@@ -47,6 +47,8 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.speed_factor = adv.number("speed_factor", c.speed_factor, 1e-3, 1.0);
   c.max_step = adv.number("max_step", c.max_step, 1e-3, 100.0);
   c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
+  c.coarse_factor = adv.number("coarse_factor", c.coarse_factor, 1.0, 8.0);
+  c.coarse_max_thin_fraction = adv.number("coarse_max_thin_fraction", c.coarse_max_thin_fraction, 0.0, 1.0);
   c.freeze_after_stalled_iterations = adv.integer("freeze_after_stalled_iterations", c.freeze_after_stalled_iterations, 0, 100000);
   c.toward_target_after_stalled = adv.integer("toward_target_after_stalled", c.toward_target_after_stalled, 0, 100000);
   // Stalls are counted by the freeze rule, and a vertex frozen first never turns toward T.
@@ -135,7 +137,9 @@ nlohmann::json MeshConfig::resolved() const {
       {"smoother", full("smoother", smoother)},
       {"refinement", full("refinement", refinement)},
       {"sizing", resolved_sizing_spec(sizing)},
-      {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local}, {"max_bisections", max_bisections},
+      {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local},
+                   {"coarse_factor", coarse_factor}, {"coarse_max_thin_fraction", coarse_max_thin_fraction},
+                   {"max_bisections", max_bisections},
                    {"advance_min_sj", advance_min_sj},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},
                    {"toward_target_after_stalled", toward_target_after_stalled},

@@ -21,6 +21,8 @@ struct MeshConfig {
   double speed_factor = 0.5;    // step = speed_factor * distance to T ...
   double max_step = 1.0;        // ... at most this many l
   double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
+  double coarse_factor = 1;     // the loop runs at this x l, then M is refined to l (1: off, thesis)
+  double coarse_max_thin_fraction = 1;  // ... unless the sizing refines more of T's volume than this
   int max_bisections = 5;
   double advance_min_sj = 0;     // advance moves keep stars at this SJ, or no worse; 0: off (thesis)
   int freeze_after_stalled_iterations = 0;  // 0: never (thesis)

@@ -2,6 +2,7 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -22,6 +23,7 @@
 #include "experiments/run/iteration_metrics.h"
 #include "experiments/run/retry_policy.h"
 #include "strategies/registry.h"
+#include "strategies/sizing/thin_fraction.h"
 #include "strategies/target/seed.h"
 
 namespace advol {
@@ -97,6 +99,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.speed_factor = config.speed_factor;
   o.max_step = config.max_step * l;
   o.max_step_local = config.max_step_local;
+  o.coarse_factor = config.coarse_factor;
   o.max_iterations = config.max_iterations;
   o.max_tets = config.max_tets;
   o.smoothing_after_advance = config.smoothing_after_advance;
@@ -123,6 +126,20 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.reactivation_factor = config.reactivation_factor;
   o.blocked_refinement_levels = config.blocked_refinement_levels;
   return o;
+}
+
+// The sizing of a coarse-to-fine loop (advance.coarse_factor k > 1): relative to k l, with the
+// fine field's absolute lengths wherever they are below k l, so thin parts get the lengths they get
+// at l and only the thick ones coarsen (strategies/sizing/thickness_sizing.h: the floor is
+// min_scale l, and the curvature term's length l sqrt(c l / h) stays put with c / k^3 at k l).
+// Null strategy without coarse to fine.
+Made<SizingField> make_coarse_sizing(const MeshConfig& config, const TriMesh& target, const RayCaster& rays, double l) {
+  const double k = config.coarse_factor;
+  if (k <= 1) return {nullptr, nlohmann::json::object()};
+  nlohmann::json spec = resolved_sizing_spec(config.sizing);
+  if (spec.contains("min_scale")) spec["min_scale"] = spec["min_scale"].get<double>() / k;
+  if (spec.contains("max_chord_deviation")) spec["max_chord_deviation"] = spec["max_chord_deviation"].get<double>() / (k * k * k);
+  return make_sizing(spec, target, rays, k * l);
 }
 
 }  // namespace
@@ -165,6 +182,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const ExactTargetQueries exact = make_target_queries(config.target_queries, target);
   const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
   const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
+  const auto coarse_sizing = make_coarse_sizing(config, target, *exact.rays, l);
+  const double thin_fraction = thin_volume_fraction(target, *field.strategy, sizing.strategy.get());
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
@@ -174,6 +193,11 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   RunObserver observer(paths.metrics, facts, options);
   const TargetQueries queries{*field.strategy, *exact.closest, *exact.rays};
   // One attempt of the loop, from a fresh start shape, with `variant`'s strategies and options.
+  // What an attempt runs: coarse to fine only where T is thick enough (strategies/sizing/thin_fraction.h).
+  auto effective = [&](MeshConfig variant) {
+    if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
+    return variant;
+  };
   auto run_attempt = [&](const MeshConfig& variant, double timeout_seconds) {
     auto start = make_start_shape(variant.start_shape);
     auto refinement = make_refinement(variant.refinement);
@@ -181,25 +205,39 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     AdvanceOptions o = advance_options(variant, l, d, field_tolerance);
     o.timeout_seconds = timeout_seconds;
     const AdvanceInputs in{target, target_tree, queries, *start.strategy, *refinement.strategy, *smoother.strategy,
-                           seed.point, seed.distance, sizing.strategy.get()};
+                           seed.point, seed.distance, sizing.strategy.get(), coarse_sizing.strategy.get()};
     return advance_volumes(in, o, &observer);
   };
-  AdvanceResult result = run_attempt(config, config.timeout_seconds);
+  const MeshConfig first = effective(config);
+  if (first.coarse_factor != config.coarse_factor)
+    say("advol mesh: the sizing refines " + std::to_string(thin_fraction) + " of T's volume: no coarse to fine");
+  AdvanceResult result = run_attempt(first, config.timeout_seconds);
   nlohmann::json attempts = nlohmann::json::array();
   attempts.push_back(attempt_json(nlohmann::json::object(), result));
+  // Attempts are deterministic: a retry that would run an attempt already run (the default's first
+  // retry, at l alone, where the first attempt was not coarse to fine) is skipped.
+  auto attempt_key = [](const MeshConfig& c) {
+    nlohmann::json key = c.resolved();
+    key.erase("retry_on_stall");  // a retry does not retry again (patched_mesh_config)
+    return key;
+  };
+  std::vector<nlohmann::json> tried = {attempt_key(first)};
   int kept = 0;
   for (size_t k = 0; k < config.retry_on_stall.size() && is_stalled(result); ++k) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (config.timeout_seconds > 0 && elapsed >= config.timeout_seconds) break;  // the limit is the whole run's
     const nlohmann::json& patch = config.retry_on_stall[k];
-    say("advol mesh: stalled (" + result.stop_reason + "); retry " + std::to_string(k + 1) + " from the start with " + patch.dump());
-    observer.begin_attempt(static_cast<int>(k + 1));
-    AdvanceResult retry = run_attempt(patched_mesh_config(config, patch),
-                                      config.timeout_seconds > 0 ? config.timeout_seconds - elapsed : 0.0);
+    const MeshConfig variant = effective(patched_mesh_config(config, patch));
+    if (std::find(tried.begin(), tried.end(), attempt_key(variant)) != tried.end()) continue;
+    tried.push_back(attempt_key(variant));
+    const int attempt = static_cast<int>(attempts.size());
+    say("advol mesh: stalled (" + result.stop_reason + "); retry " + std::to_string(attempt) + " from the start with " + patch.dump());
+    observer.begin_attempt(attempt);
+    AdvanceResult retry = run_attempt(variant, config.timeout_seconds > 0 ? config.timeout_seconds - elapsed : 0.0);
     attempts.push_back(attempt_json(patch, retry));
     if (better_attempt(retry, result)) {
       result = std::move(retry);
-      kept = static_cast<int>(k + 1);
+      kept = attempt;
     }
   }
 
@@ -275,6 +313,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                         {"undone", result.frozen_pulls.undone}}},
       {"attempts", attempts},
       {"kept_attempt", kept},
+      {"thin_volume_fraction", thin_fraction},
+      {"coarse_to_fine", first.coarse_factor > 1},
   };
   // Exact, so the checks above hold for the written coordinates too.
   if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))
