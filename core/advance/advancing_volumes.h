@@ -30,8 +30,8 @@ struct AdvanceOptions {
   double max_step = 0;             // ... capped at this absolute length
   double max_step_local = 0;       // ... and at this fraction of the vertex's mean edge length (0: off)
   // Coarse to fine: the loop advances with target length, d and step cap all coarse_factor times
-  // larger (and AdvanceInputs::coarse_sizing), then M is refined to l and its boundary projected onto
-  // T before the end-of-run stages, which all work at l. 1: off (the thesis's single scale).
+  // larger (and AdvanceInputs::coarse_sizing) until no front is left; then M is refined to l and the
+  // loop goes on at l, and the end-of-run stages all work at l. 1: off (the thesis's single scale).
   double coarse_factor = 1;
   // A front vertex that makes no progress (its distance to T does not shrink by 1% and it does not
   // travel l/4) this many iterations in a row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run

@@ -192,12 +192,12 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);
   const TargetQueries queries{*field.strategy, *exact.closest, *exact.rays};
-  // One attempt of the loop, from a fresh start shape, with `variant`'s strategies and options.
   // What an attempt runs: coarse to fine only where T is thick enough (strategies/sizing/thin_fraction.h).
   auto effective = [&](MeshConfig variant) {
     if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
     return variant;
   };
+  // One attempt of the loop, from a fresh start shape, with `variant`'s strategies and options.
   auto run_attempt = [&](const MeshConfig& variant, double timeout_seconds) {
     auto start = make_start_shape(variant.start_shape);
     auto refinement = make_refinement(variant.refinement);
