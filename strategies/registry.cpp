@@ -170,6 +170,13 @@ Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target,
   return {std::make_unique<ThicknessSizing>(target, rays, l, s.thickness), s.resolved};
 }
 
+Made<SizingField> make_coarse_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays,
+                                     double l, double k) {
+  const SizingSpec s = read_sizing_spec(spec);
+  if (s.name != "thickness") return {nullptr, s.resolved};
+  return {std::make_unique<ThicknessSizing>(target, rays, k * l, s.thickness.coarsened(k)), s.resolved};
+}
+
 ExactTargetQueries make_target_queries(const nlohmann::json& spec, const TriMesh& target) {
   JsonOptions in(spec, "target_queries");
   const std::string name = spec_name("target_queries", spec, in);

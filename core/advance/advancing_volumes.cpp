@@ -77,13 +77,6 @@ AdvanceOptions coarse_loop_options(const AdvanceOptions& o) {
   return loop;
 }
 
-// Sets every vertex's local length to the sizing field's value where the vertex is (null: 1), as
-// the fine sizing takes over from the coarse one.
-void reset_sizing(TetMesh& mesh, const SizingField* sizing) {
-  std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
-  for (int v = 0; v < mesh.num_vertices(); ++v) scale[v] = sizing ? sizing->scale_at(mesh.positions[v]) : 1.0;
-}
-
 // Lowers every vertex's local length to the sizing field's value where the vertex now is.
 void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
   std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
@@ -123,18 +116,18 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     loop = o;
     loop_sizing = in.sizing;
     activity_options = ActivityOptions{o.inactive_threshold, o.field_tolerance};
-    reset_sizing(mesh, in.sizing);
+    // The local lengths start again from l (apply_sizing only ever lowers them).
+    mesh.vertex_attributes.erase(kSizeScaleAttribute);
+    if (in.sizing) apply_sizing(mesh, *in.sizing);
     in.refinement.refine(mesh, o.target_edge_length);
     mesh.compact();
     guard.rebuild();
     MoveStats spread;  // the new vertices spread; not an iteration's moves
     smooth(o.smoothing_after_refine, spread);
-    // Stalls counted at k l say nothing about l: every vertex gets its chance again.
-    for (const char* name : {kStalledIterations, "best_distance"})
-      if (mesh.vertex_attributes.find(name)) {
-        std::vector<double>& a = mesh.vertex_attributes.get_or_add(name);
-        std::fill(a.begin(), a.end(), 0.0);
-      }
+    // Stalls counted at k l say nothing about l: every vertex gets its chance again (the freeze rule
+    // recreates both at 0).
+    mesh.vertex_attributes.erase(kStalledIterations);
+    mesh.vertex_attributes.erase("best_distance");
     switch_seconds = since(t0);
   };
 

@@ -128,20 +128,6 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   return o;
 }
 
-// The sizing of a coarse-to-fine loop (advance.coarse_factor k > 1): relative to k l, with the
-// fine field's absolute lengths wherever they are below k l, so thin parts get the lengths they get
-// at l and only the thick ones coarsen (strategies/sizing/thickness_sizing.h: the floor is
-// min_scale l, and the curvature term's length l sqrt(c l / h) stays put with c / k^3 at k l).
-// Null strategy without coarse to fine.
-Made<SizingField> make_coarse_sizing(const MeshConfig& config, const TriMesh& target, const RayCaster& rays, double l) {
-  const double k = config.coarse_factor;
-  if (k <= 1) return {nullptr, nlohmann::json::object()};
-  nlohmann::json spec = resolved_sizing_spec(config.sizing);
-  if (spec.contains("min_scale")) spec["min_scale"] = spec["min_scale"].get<double>() / k;
-  if (spec.contains("max_chord_deviation")) spec["max_chord_deviation"] = spec["max_chord_deviation"].get<double>() / (k * k * k);
-  return make_sizing(spec, target, rays, k * l);
-}
-
 }  // namespace
 
 void install_interrupt_handler() { std::signal(SIGINT, on_sigint); }
@@ -182,7 +168,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const ExactTargetQueries exact = make_target_queries(config.target_queries, target);
   const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
   const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
-  const auto coarse_sizing = make_coarse_sizing(config, target, *exact.rays, l);
+  const auto coarse_sizing = config.coarse_factor > 1
+                                 ? make_coarse_sizing(config.sizing, target, *exact.rays, l, config.coarse_factor)
+                                 : Made<SizingField>{nullptr, nlohmann::json::object()};
   const double thin_fraction = thin_volume_fraction(target, *field.strategy, sizing.strategy.get());
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -14,7 +14,7 @@ namespace advol {
 ThicknessSizingOptions ThicknessSizingOptions::read(JsonOptions& in) {
   ThicknessSizingOptions o;
   o.cells_across = in.number("cells_across", o.cells_across, 1.0, 20.0);
-  // Down to 0.001: a coarse-to-fine loop divides the floor by its factor (up to 8; mesh_run.cpp).
+  // Down to 0.001: as small as a coarse-to-fine loop's floor gets (min_scale / k, k up to 8; coarsened()).
   o.min_scale = in.number("min_scale", o.min_scale, 0.001, 1.0);
   o.gradation = in.number("gradation", o.gradation, 0.05, 10.0);
   o.max_chord_deviation = in.number("max_chord_deviation", o.max_chord_deviation, 0.0, 1.0);

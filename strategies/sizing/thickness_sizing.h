@@ -27,6 +27,15 @@ struct ThicknessSizingOptions {
   double gradation = 0.3;     // the local length grows by at most this much per unit of distance
   double max_chord_deviation = 0;  // fraction of l a boundary chord may stray from T (0: curvature ignored)
   static ThicknessSizingOptions read(JsonOptions& in);
+  // The options that give the same absolute lengths below k l when the field is built for k l (a
+  // coarse-to-fine loop, advance.coarse_factor k): the floor min_scale l becomes (min_scale / k) k l,
+  // and the curvature term's length l sqrt(c l / h) stays put with c / k^3 at k l.
+  ThicknessSizingOptions coarsened(double k) const {
+    ThicknessSizingOptions o = *this;
+    o.min_scale /= k;
+    o.max_chord_deviation /= k * k * k;
+    return o;
+  }
   nlohmann::json to_json() const {
     return {{"cells_across", cells_across}, {"min_scale", min_scale}, {"gradation", gradation},
             {"max_chord_deviation", max_chord_deviation}};
