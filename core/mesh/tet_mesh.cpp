@@ -275,7 +275,8 @@ InvariantReport TetMesh::check_invariants(long expected_boundary_euler) const {
   const int nv = num_vertices();
   if (static_cast<int>(vertex_tet.size()) != nv) r.fail("vertex_tet has the wrong size");
   std::vector<char> referenced(nv, 0);
-  std::map<std::array<int, 2>, int> edges;
+  // Sorted vectors, not maps: this runs on every final mesh, and a map of 600k edges was 3% of a run.
+  std::vector<std::array<int, 2>> edges;
   long faces = 0, live = 0;
   for (int t = 0; t < tet_slots(); ++t) {
     if (!alive(t)) continue;
@@ -292,7 +293,7 @@ InvariantReport TetMesh::check_invariants(long expected_boundary_euler) const {
       r.fail("tet " + std::to_string(t) + " is not positively oriented");
     for (const auto& e : kTetEdge) {
       std::array<int, 2> key{std::min(v[e[0]], v[e[1]]), std::max(v[e[0]], v[e[1]])};
-      edges.emplace(key, 0);
+      edges.push_back(key);
     }
     for (int i = 0; i < 4; ++i) {
       const int n = neighbours[t][i];
@@ -310,13 +311,25 @@ InvariantReport TetMesh::check_invariants(long expected_boundary_euler) const {
   }
   // Every face appears in at most two tets, and exactly the glued ones twice.
   {
-    std::map<FaceKey, int> face_count;
+    std::vector<FaceKey> all_faces;
+    all_faces.reserve(4 * static_cast<size_t>(live));
     for (int t = 0; t < tet_slots(); ++t)
-      if (alive(t)) for (int i = 0; i < 4; ++i) ++face_count[sorted_key(face_vertices(t, i))];
-    for (const auto& [key, count] : face_count)
-      if (count > 2) { r.fail("a face is shared by more than two tets"); break; }
-    if (static_cast<long>(face_count.size()) != faces) r.fail("neighbour table misses glued faces");
+      if (alive(t)) for (int i = 0; i < 4; ++i) all_faces.push_back(sorted_key(face_vertices(t, i)));
+    std::sort(all_faces.begin(), all_faces.end());
+    long distinct = 0;
+    bool shared_thrice = false;
+    for (size_t i = 0; i < all_faces.size();) {
+      size_t j = i;
+      while (j < all_faces.size() && all_faces[j] == all_faces[i]) ++j;
+      if (j - i > 2) shared_thrice = true;
+      ++distinct;
+      i = j;
+    }
+    if (shared_thrice) r.fail("a face is shared by more than two tets");
+    if (distinct != faces) r.fail("neighbour table misses glued faces");
   }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   long nref = 0;
   for (int v = 0; v < nv; ++v) {
     if (!referenced[v]) continue;
@@ -328,22 +341,23 @@ InvariantReport TetMesh::check_invariants(long expected_boundary_euler) const {
   r.euler_volume = nref - static_cast<long>(edges.size()) + faces - live;
 
   // Boundary: closed (every edge in two faces, opposite directions) and vertex-manifold.
-  std::map<std::array<int, 2>, int> directed;
+  std::vector<std::array<int, 2>> directed;
   std::vector<std::vector<std::array<int, 2>>> fan(nv);  // per vertex: (next, prev) around it
   long bfaces = 0;
   for (const auto& bf : boundary_faces()) {
     auto f = face_vertices(bf.tet, bf.local);
     ++bfaces;
     for (int k = 0; k < 3; ++k) {
-      ++directed[{f[k], f[(k + 1) % 3]}];
+      directed.push_back({f[k], f[(k + 1) % 3]});
       fan[f[k]].push_back({f[(k + 1) % 3], f[(k + 2) % 3]});
     }
   }
   long bedges = 0;
-  for (const auto& [e, count] : directed) {
-    if (count != 1) { r.fail("boundary edge used twice in one direction (non-manifold)"); break; }
-    auto it = directed.find({e[1], e[0]});
-    if (it == directed.end()) { r.fail("boundary is not closed"); break; }
+  std::sort(directed.begin(), directed.end());
+  for (size_t i = 0; i < directed.size(); ++i) {
+    const auto& e = directed[i];
+    if (i + 1 < directed.size() && directed[i + 1] == e) { r.fail("boundary edge used twice in one direction (non-manifold)"); break; }
+    if (!std::binary_search(directed.begin(), directed.end(), std::array<int, 2>{e[1], e[0]})) { r.fail("boundary is not closed"); break; }
     if (e[0] < e[1]) ++bedges;
   }
   long bverts = 0;
