@@ -84,6 +84,26 @@ TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid
   CHECK(summary["distance_percent_of_diagonal"]["mesh_to_target_mean"].get<double>() < 3.0);
 }
 
+TEST_CASE("a mesh that shrank to a speck on T is reported stalled, not converged", "[mesh]") {
+  // The thesis's Laplacian smoother with bisection alone shrinks bone's front at l = 4% to a speck
+  // (1e-8 of T's volume) whose every vertex and face then sits near T: session 24's smoothers sweep
+  // counted it converged. No retries: each would shrink the same way.
+  test::TempDir dir;
+  const std::string out = dir.file("bone.mesh");
+  const int code = test::run_advol("mesh '" + test::mesh_path("bone.obj") + "' -o '" + out + "' --config '" +
+                                   test::source_path("configs/default.json") +
+                                   "' --set target_edge_length=0.04 --set 'smoother={\"name\":\"laplacian\"}'"
+                                   " --set 'refinement={\"name\":\"longest_edge\"}' --set 'retry_on_stall=[]'"
+                                   " --set limits.timeout_seconds=300 --quiet",
+                                   dir.file("log.txt"));
+  REQUIRE(code == 3);
+  check_output_mesh(out);
+  const auto summary = read_json(dir.file("bone.summary.json"));
+  CHECK_FALSE(summary["converged"].get<bool>());
+  CHECK(summary["fill_fraction"].get<double>() < 0.5);
+  CHECK(summary["stop_reason"].get<std::string>().rfind("stalled: M fills only", 0) == 0);
+}
+
 TEST_CASE("the thickness sizing lets the front into the ant's legs, which a uniform length closes over", "[mesh][sizing]") {
   // At l = 6% the legs are thinner than 2 l: uniform, the front caps them and stalls with under a
   // fifth of the volume filled (measured 17%); with local lengths of thickness / 2 it fills them.

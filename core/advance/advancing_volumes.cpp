@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,8 @@ using Clock = std::chrono::steady_clock;
 
 // Per vertex: iterations in a row without progress (the freeze rule below; advance_direction reads it).
 constexpr const char* kStalledIterations = "stalled_iterations";
+// A converged mesh fills at least this fraction of T's volume (see the verdict at the end).
+constexpr double kMinFillFraction = 0.5;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -357,6 +360,16 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
                            " boundary vertices frozen away from the target, " +
                            std::to_string(result.faces_away_from_target) + " boundary faces away from it";
     }
+  }
+  // Nor is a speck: a mesh that shrank (the Laplacian smoother pulls every vertex toward its
+  // neighbours) can end with every boundary vertex and face near T and yet fill nothing. A mesh that
+  // fits T within the chords loses a few percent of T's volume (thin legs: 6% at l = 2%); half is a
+  // margin no fitting mesh comes near.
+  if (result.converged && mesh.total_volume() < kMinFillFraction * in.target.signed_volume()) {
+    result.converged = false;
+    char filled[32];
+    std::snprintf(filled, sizeof filled, "%.3g", 100.0 * mesh.total_volume() / in.target.signed_volume());
+    result.stop_reason = std::string("stalled: M fills only ") + filled + "% of the target's volume";
   }
   result.seconds = since(t_start);
   return result;
