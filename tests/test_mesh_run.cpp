@@ -174,6 +174,29 @@ TEST_CASE("coarse to fine advances at twice l, then refines M to l and finishes 
   CHECK(lengths[lengths.size() / 2] < 1.25 * l);
 }
 
+TEST_CASE("the switch to l subdivides only where T is thick at the coarse length too", "[mesh]") {
+  // At l = 2% the sphere is thick everywhere; foot's toes are thinner than 4 l (its coarse sizing
+  // refines about 12% of it) though nowhere thinner than 2 l: coarse to fine for both, the
+  // subdivision only for the sphere. One iteration is enough to read the verdicts.
+  auto summary_of = [](const std::string& model) {
+    test::TempDir dir;
+    const int code = test::run_advol("mesh '" + test::mesh_path(model + ".obj") + "' -o '" + dir.file("m.mesh") +
+                                     "' --set limits.max_iterations=1 --set 'retry_on_stall=[]' --quiet",
+                                     dir.file("log.txt"));
+    REQUIRE((code == 0 || code == 3));
+    return read_json(dir.file("m.summary.json"));
+  };
+  const auto sphere = summary_of("sphere");
+  CHECK(sphere["coarse_to_fine"].get<bool>());
+  CHECK(sphere["coarse_thin_volume_fraction"].get<double>() <= 0.02);
+  CHECK(sphere["coarse_subdivision"].get<bool>());
+  const auto foot = summary_of("foot");
+  CHECK(foot["thin_volume_fraction"].get<double>() <= 0.1);
+  CHECK(foot["coarse_to_fine"].get<bool>());
+  CHECK(foot["coarse_thin_volume_fraction"].get<double>() > 0.02);
+  CHECK_FALSE(foot["coarse_subdivision"].get<bool>());
+}
+
 TEST_CASE("the thesis pipeline (configs/thesis.json) converges on the sphere", "[mesh]") {
   // Issue 3's acceptance run is at the thesis's l = 2% (18 s in Release); l = 4% takes the same
   // path (laplacian, thesis_red on the active front, 0.99 x distance) in a few seconds.

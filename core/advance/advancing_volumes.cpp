@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/ops/quality_flips.h"
+#include "core/ops/red_subdivision.h"
 #include "core/quality/mesh_quality.h"
 
 namespace advol {
@@ -121,6 +122,8 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     activity_options = ActivityOptions{o.inactive_threshold, o.field_tolerance};
     // The local lengths start again from l (apply_sizing only ever lowers them).
     mesh.vertex_attributes.erase(kSizeScaleAttribute);
+    if (o.coarse_subdivision)
+      for (double k = o.coarse_factor; k >= 2 && red_subdivide_all(mesh).applied; k /= 2) {}
     if (in.sizing) apply_sizing(mesh, *in.sizing);
     in.refinement.refine(mesh, o.target_edge_length);
     mesh.compact();

@@ -33,6 +33,11 @@ struct AdvanceOptions {
   // larger (and AdvanceInputs::coarse_sizing) until no front is left; then M is refined to l and the
   // loop goes on at l, and the end-of-run stages all work at l. 1: off (the thesis's single scale).
   double coarse_factor = 1;
+  // At that switch, M is first red-subdivided (every tet into 8, every edge halved: red_subdivision.h)
+  // as many times as halving keeps the loop's length at or above l (coarse_factor 2: once, 4: twice),
+  // then refined as usual: the coarse edges, between the refinement's bounds at k l, land between
+  // them at l, so little is left to split or collapse.
+  bool coarse_subdivision = false;
   // A front vertex that makes no progress (its distance to T does not shrink by 1% and it does not
   // travel l/4) this many iterations in a row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
   // forever. 0 = never (the thesis's behaviour).

@@ -49,6 +49,9 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
   c.coarse_factor = adv.number("coarse_factor", c.coarse_factor, 1.0, 8.0);
   c.coarse_max_thin_fraction = adv.number("coarse_max_thin_fraction", c.coarse_max_thin_fraction, 0.0, 1.0);
+  c.coarse_subdivision = adv.boolean("coarse_subdivision", c.coarse_subdivision);
+  c.coarse_subdivision_max_thin_fraction =
+      adv.number("coarse_subdivision_max_thin_fraction", c.coarse_subdivision_max_thin_fraction, 0.0, 1.0);
   c.freeze_after_stalled_iterations = adv.integer("freeze_after_stalled_iterations", c.freeze_after_stalled_iterations, 0, 100000);
   c.toward_target_after_stalled = adv.integer("toward_target_after_stalled", c.toward_target_after_stalled, 0, 100000);
   // Stalls are counted by the freeze rule, and a vertex frozen first never turns toward T.
@@ -139,6 +142,8 @@ nlohmann::json MeshConfig::resolved() const {
       {"sizing", resolved_sizing_spec(sizing)},
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local},
                    {"coarse_factor", coarse_factor}, {"coarse_max_thin_fraction", coarse_max_thin_fraction},
+                   {"coarse_subdivision", coarse_subdivision},
+                   {"coarse_subdivision_max_thin_fraction", coarse_subdivision_max_thin_fraction},
                    {"max_bisections", max_bisections},
                    {"advance_min_sj", advance_min_sj},
                    {"freeze_after_stalled_iterations", freeze_after_stalled_iterations},

@@ -23,6 +23,8 @@ struct MeshConfig {
   double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
   double coarse_factor = 1;     // the loop runs at this x l, then M is refined to l (1: off, thesis)
   double coarse_max_thin_fraction = 1;  // ... unless the sizing refines more of T's volume than this
+  bool coarse_subdivision = false;      // at the switch to l, halve every edge by red subdivision first ...
+  double coarse_subdivision_max_thin_fraction = 1;  // ... unless the coarse sizing refines more of T than this
   int max_bisections = 5;
   double advance_min_sj = 0;     // advance moves keep stars at this SJ, or no worse; 0: off (thesis)
   int freeze_after_stalled_iterations = 0;  // 0: never (thesis)

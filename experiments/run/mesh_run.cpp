@@ -100,6 +100,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.max_step = config.max_step * l;
   o.max_step_local = config.max_step_local;
   o.coarse_factor = config.coarse_factor;
+  o.coarse_subdivision = config.coarse_subdivision;
   o.max_iterations = config.max_iterations;
   o.max_tets = config.max_tets;
   o.smoothing_after_advance = config.smoothing_after_advance;
@@ -172,6 +173,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                                  ? make_coarse_sizing(config.sizing, target, *exact.rays, l, config.coarse_factor)
                                  : Made<SizingField>{nullptr, nlohmann::json::object()};
   const double thin_fraction = thin_volume_fraction(target, *field.strategy, sizing.strategy.get());
+  // The same at the coarse loop's length: where its sizing (relative to k l) is below k l.
+  const double coarse_thin_fraction =
+      coarse_sizing.strategy ? thin_volume_fraction(target, *field.strategy, coarse_sizing.strategy.get()) : 0.0;
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
@@ -180,9 +184,14 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const TargetFacts facts{*exact.closest, diagonal, target.signed_volume()};
   RunObserver observer(paths.metrics, facts, options);
   const TargetQueries queries{*field.strategy, *exact.closest, *exact.rays};
-  // What an attempt runs: coarse to fine only where T is thick enough (strategies/sizing/thin_fraction.h).
+  // What an attempt runs: coarse to fine only where T is thick enough (strategies/sizing/thin_fraction.h),
+  // and the switch by subdivision only where T is thick at the coarse length too: where the coarse
+  // loop ran below k l, halving every edge overshoots l and the collapses that follow leave flat tets
+  // (l = 2%: foot, frog, femur, buste at 12-58% of T: min SJ 0.08-0.17 against 0.21-0.26 without;
+  // moai at 5%: 0.19 and 14.6 degrees, under the floors).
   auto effective = [&](MeshConfig variant) {
     if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
+    if (coarse_thin_fraction > variant.coarse_subdivision_max_thin_fraction) variant.coarse_subdivision = false;
     return variant;
   };
   // One attempt of the loop, from a fresh start shape, with `variant`'s strategies and options.
@@ -302,7 +311,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"attempts", attempts},
       {"kept_attempt", kept},
       {"thin_volume_fraction", thin_fraction},
+      {"coarse_thin_volume_fraction", coarse_thin_fraction},
       {"coarse_to_fine", first.coarse_factor > 1},
+      {"coarse_subdivision", first.coarse_factor > 1 && first.coarse_subdivision},
   };
   // Exact, so the checks above hold for the written coordinates too.
   if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))
