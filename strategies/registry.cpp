@@ -171,10 +171,11 @@ Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target,
 }
 
 Made<SizingField> make_coarse_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays,
-                                     double l, double k) {
+                                     double l, double k, bool scaled) {
   const SizingSpec s = read_sizing_spec(spec);
   if (s.name != "thickness") return {nullptr, s.resolved};
-  return {std::make_unique<ThicknessSizing>(target, rays, k * l, s.thickness.coarsened(k)), s.resolved};
+  return {std::make_unique<ThicknessSizing>(target, rays, k * l, scaled ? s.thickness.scaled(k) : s.thickness.coarsened(k)),
+          s.resolved};
 }
 
 ExactTargetQueries make_target_queries(const nlohmann::json& spec, const TriMesh& target) {

@@ -87,13 +87,15 @@ TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid
 TEST_CASE("a mesh that shrank to a speck on T is reported stalled, not converged", "[mesh]") {
   // The thesis's Laplacian smoother with bisection alone shrinks bone's front at l = 4% to a speck
   // (1e-8 of T's volume) whose every vertex and face then sits near T: session 24's smoothers sweep
-  // counted it converged. No retries: each would shrink the same way.
+  // counted it converged. No retries: each would shrink the same way. The sweep's coarse loop (lengths
+  // kept below 2 l, session 23's) is pinned: where a front shrinks depends chaotically on everything.
   test::TempDir dir;
   const std::string out = dir.file("bone.mesh");
   const int code = test::run_advol("mesh '" + test::mesh_path("bone.obj") + "' -o '" + out + "' --config '" +
                                    test::source_path("configs/default.json") +
                                    "' --set target_edge_length=0.04 --set 'smoother={\"name\":\"laplacian\"}'"
                                    " --set 'refinement={\"name\":\"longest_edge\"}' --set 'retry_on_stall=[]'"
+                                   " --set advance.coarse_lengths_scaled=false"
                                    " --set limits.timeout_seconds=300 --quiet",
                                    dir.file("log.txt"));
   REQUIRE(code == 3);
@@ -174,27 +176,28 @@ TEST_CASE("coarse to fine advances at twice l, then refines M to l and finishes 
   CHECK(lengths[lengths.size() / 2] < 1.25 * l);
 }
 
-TEST_CASE("the switch to l subdivides only where T is thick at the coarse length too", "[mesh]") {
-  // At l = 2% the sphere is thick everywhere; foot's toes are thinner than 4 l (its coarse sizing
-  // refines about 12% of it) though nowhere thinner than 2 l: coarse to fine for both, the
-  // subdivision only for the sphere. One iteration is enough to read the verdicts.
-  auto summary_of = [](const std::string& model) {
+TEST_CASE("coarse to fine on foot: lengths scaled from l subdivide onto l, absolute ones only past the gate", "[mesh]") {
+  // At l = 2%, foot's toes are thinner than 4 l though nowhere thinner than 2 l. With the default's
+  // coarse lengths (twice those at l everywhere) the coarse sizing refines no more of T than the fine
+  // one, and the switch subdivides; with the fine lengths kept below 2 l (session 23's coarse loop)
+  // the coarse sizing refines about 12% of T, past a 2% gate, and the switch only refines.
+  // One iteration is enough to read the verdicts.
+  auto summary_of = [](const std::string& settings) {
     test::TempDir dir;
-    const int code = test::run_advol("mesh '" + test::mesh_path(model + ".obj") + "' -o '" + dir.file("m.mesh") +
-                                     "' --set limits.max_iterations=1 --set 'retry_on_stall=[]' --quiet",
+    const int code = test::run_advol("mesh '" + test::mesh_path("foot.obj") + "' -o '" + dir.file("m.mesh") +
+                                     "' --set limits.max_iterations=1 --set 'retry_on_stall=[]' --quiet " + settings,
                                      dir.file("log.txt"));
     REQUIRE((code == 0 || code == 3));
     return read_json(dir.file("m.summary.json"));
   };
-  const auto sphere = summary_of("sphere");
-  CHECK(sphere["coarse_to_fine"].get<bool>());
-  CHECK(sphere["coarse_thin_volume_fraction"].get<double>() <= 0.02);
-  CHECK(sphere["coarse_subdivision"].get<bool>());
-  const auto foot = summary_of("foot");
-  CHECK(foot["thin_volume_fraction"].get<double>() <= 0.1);
-  CHECK(foot["coarse_to_fine"].get<bool>());
-  CHECK(foot["coarse_thin_volume_fraction"].get<double>() > 0.02);
-  CHECK_FALSE(foot["coarse_subdivision"].get<bool>());
+  const auto scaled = summary_of("");
+  CHECK(scaled["coarse_to_fine"].get<bool>());
+  CHECK(scaled["coarse_thin_volume_fraction"].get<double>() <= scaled["thin_volume_fraction"].get<double>() + 0.02);
+  CHECK(scaled["coarse_subdivision"].get<bool>());
+  const auto absolute = summary_of("--set advance.coarse_lengths_scaled=false --set advance.coarse_subdivision_max_thin_fraction=0.02");
+  CHECK(absolute["coarse_to_fine"].get<bool>());
+  CHECK(absolute["coarse_thin_volume_fraction"].get<double>() > 0.02);
+  CHECK_FALSE(absolute["coarse_subdivision"].get<bool>());
 }
 
 TEST_CASE("the thesis pipeline (configs/thesis.json) converges on the sphere", "[mesh]") {

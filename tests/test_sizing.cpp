@@ -77,6 +77,36 @@ TEST_CASE("sizing: the local length shrinks in a thin part, to thickness over ce
   }
 }
 
+TEST_CASE("sizing: at k l, scaled options give k times the lengths at l, coarsened ones the same lengths", "[sizing]") {
+  // A disc 0.2 thick at l = 0.2 (0.2 / cells_across = half of l at its centre) and the coarse fields
+  // a coarse-to-fine loop builds at 2 l.
+  const double l = 0.2, k = 2;
+  const TriMesh t = squashed_sphere(0.1);
+  const EmbreeTarget rays(t);
+  ThicknessSizingOptions o;
+  o.min_scale = 0.05;
+  const ThicknessSizing fine(t, rays, l, o);
+  const ThicknessSizing scaled(t, rays, k * l, o.scaled(k));
+  const ThicknessSizing coarsened(t, rays, k * l, o.coarsened(k));
+  int compared = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      if (i * i + j * j > 9) continue;  // within 0.3 of the centre: away from the rim, where it thins
+      const double x = 0.1 * i, y = 0.1 * j;
+      const Vec3 p(x, y, 0);
+      const double at_l = fine.scale_at(p) * l;
+      ++compared;
+      INFO("at " << x << ", " << y << ": length " << at_l);
+      REQUIRE(at_l < 0.6 * l);  // the disc is thin here: lengths under l, over the floor
+      // Over the same thickness, scaled doubles the lengths and coarsened keeps them (up to how grids
+      // of k l / 2 and l / 2 cells interpolate), and exactly k apart from each other.
+      CHECK(scaled.scale_at(p) * k * l == Approx(k * at_l).epsilon(0.2));
+      CHECK(coarsened.scale_at(p) * k * l == Approx(at_l).epsilon(0.2));
+      CHECK(scaled.scale_at(p) == Approx(k * coarsened.scale_at(p)).epsilon(1e-6));
+    }
+  CHECK(compared == 29);
+}
+
 TEST_CASE("sizing: the config names the strategy, fills in its options and refuses unknown ones", "[sizing][config]") {
   MeshConfig c = parse_mesh_config(nlohmann::json::parse(R"({"sizing": {"name": "thickness", "cells_across": 3}})"));
   const nlohmann::json resolved = c.resolved()["sizing"];

@@ -36,7 +36,8 @@ struct AdvanceOptions {
   // At that switch, M is first red-subdivided (every tet into 8, every edge halved: red_subdivision.h)
   // as many times as halving keeps the loop's length at or above l (coarse_factor 2: once, 4: twice),
   // then refined as usual: the coarse edges, between the refinement's bounds at k l, land between
-  // them at l, so little is left to split or collapse.
+  // them at l (where the coarse sizing is k times the fine one: AdvanceInputs::coarse_sizing), so
+  // little is left to split or collapse.
   bool coarse_subdivision = false;
   // A front vertex that makes no progress (its distance to T does not shrink by 1% and it does not
   // travel l/4) this many iterations in a row is frozen: it stops counting as active, so a few blocked vertices cannot stall the run
@@ -183,8 +184,9 @@ struct AdvanceInputs {
   // Local target lengths inside T; null: l everywhere. Each iteration every vertex's "size_scale"
   // drops to the field's value at its position (it never grows back: splits interpolate it).
   const SizingField* sizing = nullptr;
-  // The loop's sizing when AdvanceOptions::coarse_factor > 1: relative to coarse_factor * l, with the
-  // same absolute floor (null: coarse_factor * l everywhere). `sizing` takes over after the loop.
+  // The loop's sizing when AdvanceOptions::coarse_factor > 1, relative to coarse_factor * l: k times
+  // `sizing`'s lengths, or its lengths wherever they are below k l (strategies/registry.h,
+  // make_coarse_sizing; null: coarse_factor * l everywhere). `sizing` takes over after the loop.
   const SizingField* coarse_sizing = nullptr;
 };
 

@@ -170,7 +170,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
   const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
   const auto coarse_sizing = config.coarse_factor > 1
-                                 ? make_coarse_sizing(config.sizing, target, *exact.rays, l, config.coarse_factor)
+                                 ? make_coarse_sizing(config.sizing, target, *exact.rays, l, config.coarse_factor,
+                                                      config.coarse_lengths_scaled)
                                  : Made<SizingField>{nullptr, nlohmann::json::object()};
   const double thin_fraction = thin_volume_fraction(target, *field.strategy, sizing.strategy.get());
   // The same at the coarse loop's length: where its sizing (relative to k l) is below k l.
@@ -185,10 +186,11 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   RunObserver observer(paths.metrics, facts, options);
   const TargetQueries queries{*field.strategy, *exact.closest, *exact.rays};
   // What an attempt runs: coarse to fine only where T is thick enough (strategies/sizing/thin_fraction.h),
-  // and the switch by subdivision only where T is thick at the coarse length too: where the coarse
-  // loop ran below k l, halving every edge overshoots l and the collapses that follow leave flat tets
-  // (l = 2%: foot, frog, femur, buste at 12-58% of T: min SJ 0.08-0.17 against 0.21-0.26 without;
-  // moai at 5%: 0.19 and 14.6 degrees, under the floors).
+  // and the switch by subdivision, if asked to stop where the coarse sizing refines much of T: with
+  // absolute coarse lengths (coarse_lengths_scaled off) the coarse loop runs below k l in the parts
+  // thinner than 2 k l, halving their edges overshoots l and the collapses that follow leave flat
+  // tets (l = 2%: foot, frog, femur, buste at 12-58% of T: min SJ 0.08-0.17 against 0.21-0.26 without;
+  // moai at 5%: 0.19 and 14.6 degrees). Scaled coarse lengths halve onto l everywhere: no gate needed.
   auto effective = [&](MeshConfig variant) {
     if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
     if (coarse_thin_fraction > variant.coarse_subdivision_max_thin_fraction) variant.coarse_subdivision = false;

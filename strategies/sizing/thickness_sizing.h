@@ -36,6 +36,17 @@ struct ThicknessSizingOptions {
     o.max_chord_deviation /= k * k * k;
     return o;
   }
+  // The options that give k times the lengths at l everywhere when the field is built for k l: the
+  // same relative scale (thickness / (cells_across l) with cells_across / k at k l), graded as
+  // steeply in absolute terms (gradation k: the lengths are k times larger), the curvature term's
+  // l sqrt(c l / h) times k with c k (h, measured within k l / 2, grows as its square).
+  ThicknessSizingOptions scaled(double k) const {
+    ThicknessSizingOptions o = *this;
+    o.cells_across /= k;
+    o.gradation *= k;
+    o.max_chord_deviation *= k;
+    return o;
+  }
   nlohmann::json to_json() const {
     return {{"cells_across", cells_across}, {"min_scale", min_scale}, {"gradation", gradation},
             {"max_chord_deviation", max_chord_deviation}};
