@@ -8,7 +8,7 @@
 
 #include "core/ops/red_refinement.h"
 #include "core/ops/red_subdivision.h"
-#include "core/quality/tet_quality.h"
+#include "core/quality/mesh_quality.h"
 #include "tests/mesh_builders.h"
 #include "tests/mesh_checks.h"
 
@@ -33,16 +33,6 @@ std::set<std::array<std::array<double, 3>, 4>> tets_by_position(const TetMesh& m
   return out;
 }
 
-double worst_scaled_jacobian(const TetMesh& m) {
-  double worst = 1;
-  for (int t = 0; t < m.tet_slots(); ++t)
-    if (m.alive(t)) {
-      const Tet& v = m.tets[t];
-      worst = std::min(worst, tet_scaled_jacobian(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]));
-    }
-  return worst;
-}
-
 }  // namespace
 
 TEST_CASE("red subdivision of one tet: 8 positive tets, 6 midpoints, the boundary cut into 16", "[ops]") {
@@ -62,18 +52,18 @@ TEST_CASE("red subdivision of one tet: 8 positive tets, 6 midpoints, the boundar
 TEST_CASE("red subdivision of the Kuhn cube gives the same tets as red refinement of every edge", "[ops]") {
   TetMesh subdivided = cube_six_tets();
   TetMesh refined = cube_six_tets();
-  const double worst_before = worst_scaled_jacobian(subdivided);
+  const double worst_before = mesh_quality_brief(subdivided).min_sj;
   REQUIRE(red_subdivide_all(subdivided).applied);
   red_refine_long_edges(refined, 0.9);  // every edge (1, sqrt2, sqrt3) is long
   require_valid(subdivided, 1.0);
   CHECK(subdivided.num_live_tets() == 48);
   CHECK(tets_by_position(subdivided) == tets_by_position(refined));
   // Every octahedron took the Freudenthal diagonal: the children are Kuhn tets again.
-  CHECK(worst_scaled_jacobian(subdivided) == Approx(worst_before).epsilon(1e-12));
+  CHECK(mesh_quality_brief(subdivided).min_sj == Approx(worst_before).epsilon(1e-12));
   // Twice more: the shape never degrades.
   for (int k = 0; k < 2; ++k) REQUIRE(red_subdivide_all(subdivided).applied);
   CHECK(subdivided.num_live_tets() == 48 * 64);
-  CHECK(worst_scaled_jacobian(subdivided) == Approx(worst_before).epsilon(1e-9));
+  CHECK(mesh_quality_brief(subdivided).min_sj == Approx(worst_before).epsilon(1e-9));
   require_valid(subdivided, 1.0);
 }
 
