@@ -94,3 +94,61 @@ TEST_CASE("a run whose first attempt stalls runs its retries and keeps the best,
   WARN("angel1 at 4%: " << attempts.size() << " attempts, kept " << kept << ": " << summary["stop_reason"]);
   CHECK(attempts.size() >= 2);  // the first attempt stalled (see above), so at least one retry ran
 }
+
+namespace {
+
+// A first attempt that stalls on any model in a fraction of a second: vertices move 0.1% of their
+// distance per iteration, so none makes 1% progress, and each freezes after one such iteration; no
+// end-of-run step tries to pull them onto T. `restore` puts the default's values back.
+const std::string kStallAtOnce =
+    " --set advance.speed_factor=0.001 --set advance.freeze_after_stalled_iterations=1"
+    " --set advance.frozen_pull_min_sj=0 --set advance.relax_worst_tets=false --set advance.final_quality_passes=0";
+const std::string kRestore =
+    R"("speed_factor": 0.5, "freeze_after_stalled_iterations": 5, "frozen_pull_min_sj": 0.2,)"
+    R"( "relax_worst_tets": true, "final_quality_passes": 10)";
+
+nlohmann::json read_summary(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("a retry that patches the coarse loop's options runs with the coarse sizing they name", "[mesh]") {
+  // Duck at l = 6% runs coarse to fine. Absolute coarse lengths as the retry's patch must give the
+  // mesh a first attempt with them gives, byte for byte: the coarse sizing is the patched one, not
+  // the first attempt's scaled one.
+  test::TempDir dir;
+  const std::string model = "'" + test::mesh_path("duck.obj") + "' --set target_edge_length=0.06 --quiet";
+  const std::string direct = dir.file("direct.mesh"), retried = dir.file("retried.mesh");
+  REQUIRE(test::run_advol("mesh " + model + " -o '" + direct + "' --set advance.coarse_lengths_scaled=false",
+                          dir.file("direct.log")) == 0);
+  const std::string patch = R"([{"advance": {)" + kRestore + R"(, "coarse_lengths_scaled": false}}])";
+  REQUIRE(test::run_advol("mesh " + model + " -o '" + retried + "'" + kStallAtOnce + " --set 'retry_on_stall=" + patch + "'",
+                          dir.file("retried.log")) == 0);
+  const nlohmann::json summary = read_summary(dir.file("retried.summary.json"));
+  REQUIRE(summary["attempts"].size() == 2);
+  CHECK_FALSE(summary["attempts"][0]["converged"].get<bool>());
+  CHECK(summary["attempts"][1]["coarse_to_fine"].get<bool>());
+  CHECK(summary["kept_attempt"] == 1);
+  CHECK(summary["coarse_to_fine"].get<bool>());  // the kept attempt's
+  CHECK(summary["coarse_thin_volume_fraction"] == read_summary(dir.file("direct.summary.json"))["coarse_thin_volume_fraction"]);
+  CHECK(test::slurp(retried) == test::slurp(direct));
+}
+
+TEST_CASE("a retry whose patch changes only coarse-loop options is skipped where the loop ran at l alone", "[mesh]") {
+  // advance.coarse_factor 1: the patched attempt would run the first one again, step for step.
+  test::TempDir dir;
+  const std::string out = dir.file("duck.mesh");
+  const std::string patches = R"([{"advance": {"coarse_lengths_scaled": false, "coarse_subdivision": false}},)"
+                              R"( {"advance": {)" + kRestore + "}}]";
+  const int code = test::run_advol("mesh '" + test::mesh_path("duck.obj") + "' -o '" + out +
+                                       "' --set target_edge_length=0.06 --set advance.coarse_factor=1 --quiet" +
+                                       kStallAtOnce + " --set 'retry_on_stall=" + patches + "'",
+                                   dir.file("log.txt"));
+  REQUIRE((code == 0 || code == 3));
+  const nlohmann::json summary = read_summary(dir.file("duck.summary.json"));
+  REQUIRE(summary["attempts"].size() == 2);  // the first patch skipped, the second run
+  CHECK(summary["attempts"][1]["patch"]["advance"]["speed_factor"] == 0.5);
+  CHECK_FALSE(summary["coarse_to_fine"].get<bool>());
+}

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "core/advance/advancing_volumes.h"
@@ -76,10 +77,12 @@ class RunObserver : public IterationObserver {
   int attempt_ = 0;
 };
 
-// One attempt of the loop, for the summary: the patch it ran with and how it ended.
-nlohmann::json attempt_json(const nlohmann::json& patch, const AdvanceResult& r) {
-  return {{"patch", patch}, {"converged", r.converged}, {"stop_reason", r.stop_reason},
-          {"iterations", r.iterations}, {"loop_seconds", r.seconds}};
+// One attempt of the loop, for the summary: the patch it ran with, whether that ran coarse to fine
+// (`ran`: the config after the thin-fraction gates), and how it ended.
+nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, const AdvanceResult& r) {
+  return {{"patch", patch}, {"coarse_to_fine", ran.coarse_factor > 1},
+          {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}, {"converged", r.converged},
+          {"stop_reason", r.stop_reason}, {"iterations", r.iterations}, {"loop_seconds", r.seconds}};
 }
 
 nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
@@ -169,14 +172,22 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const ExactTargetQueries exact = make_target_queries(config.target_queries, target);
   const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
   const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
-  const auto coarse_sizing = config.coarse_factor > 1
-                                 ? make_coarse_sizing(config.sizing, target, *exact.rays, l, config.coarse_factor,
-                                                      config.coarse_lengths_scaled)
-                                 : Made<SizingField>{nullptr, nlohmann::json::object()};
   const double thin_fraction = thin_volume_fraction(target, *field.strategy, sizing.strategy.get());
-  // The same at the coarse loop's length: where its sizing (relative to k l) is below k l.
-  const double coarse_thin_fraction =
-      coarse_sizing.strategy ? thin_volume_fraction(target, *field.strategy, coarse_sizing.strategy.get()) : 0.0;
+  // The coarse loop's sizing, per (coarse_factor, coarse_lengths_scaled): built when an attempt first
+  // asks for it, so a retry that patches either runs with the field it names, not the first attempt's.
+  struct CoarseSizing {
+    Made<SizingField> field;
+    double thin_fraction = 0;  // where it (relative to k l) is below k l
+  };
+  std::map<std::pair<double, bool>, CoarseSizing> coarse_sizings;
+  auto coarse_sizing_of = [&](const MeshConfig& c) -> const CoarseSizing& {
+    CoarseSizing& s = coarse_sizings[{c.coarse_factor, c.coarse_lengths_scaled}];
+    if (c.coarse_factor > 1 && !s.field.strategy) {
+      s.field = make_coarse_sizing(c.sizing, target, *exact.rays, l, c.coarse_factor, c.coarse_lengths_scaled);
+      if (s.field.strategy) s.thin_fraction = thin_volume_fraction(target, *field.strategy, s.field.strategy.get());
+    }
+    return s;
+  };
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
 
@@ -193,7 +204,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   // moai at 5%: 0.19 and 14.6 degrees). Scaled coarse lengths halve onto l everywhere: no gate needed.
   auto effective = [&](MeshConfig variant) {
     if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
-    if (coarse_thin_fraction > variant.coarse_subdivision_max_thin_fraction) variant.coarse_subdivision = false;
+    if (coarse_sizing_of(variant).thin_fraction > variant.coarse_subdivision_max_thin_fraction)
+      variant.coarse_subdivision = false;
     return variant;
   };
   // One attempt of the loop, from a fresh start shape, with `variant`'s strategies and options.
@@ -204,7 +216,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     AdvanceOptions o = advance_options(variant, l, d, field_tolerance);
     o.timeout_seconds = timeout_seconds;
     const AdvanceInputs in{target, target_tree, queries, *start.strategy, *refinement.strategy, *smoother.strategy,
-                           seed.point, seed.distance, sizing.strategy.get(), coarse_sizing.strategy.get()};
+                           seed.point, seed.distance, sizing.strategy.get(), coarse_sizing_of(variant).field.strategy.get()};
     return advance_volumes(in, o, &observer);
   };
   const MeshConfig first = effective(config);
@@ -212,16 +224,22 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     say("advol mesh: the sizing refines " + std::to_string(thin_fraction) + " of T's volume: no coarse to fine");
   AdvanceResult result = run_attempt(first, config.timeout_seconds);
   nlohmann::json attempts = nlohmann::json::array();
-  attempts.push_back(attempt_json(nlohmann::json::object(), result));
+  attempts.push_back(attempt_json(nlohmann::json::object(), first, result));
   // Attempts are deterministic: a retry that would run an attempt already run (the default's first
   // retry, at l alone, where the first attempt was not coarse to fine) is skipped.
   auto attempt_key = [](const MeshConfig& c) {
     nlohmann::json key = c.resolved();
     key.erase("retry_on_stall");  // a retry does not retry again (patched_mesh_config)
+    // effective() has folded the gates into coarse_factor and coarse_subdivision, and a loop at l
+    // alone reads none of the coarse loop's options.
+    for (const char* gate : {"coarse_max_thin_fraction", "coarse_subdivision_max_thin_fraction"}) key["advance"].erase(gate);
+    if (c.coarse_factor <= 1)
+      for (const char* coarse_only : {"coarse_lengths_scaled", "coarse_subdivision"}) key["advance"].erase(coarse_only);
     return key;
   };
   std::vector<nlohmann::json> tried = {attempt_key(first)};
   int kept = 0;
+  MeshConfig kept_variant = first;
   for (size_t k = 0; k < config.retry_on_stall.size() && is_stalled(result); ++k) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (config.timeout_seconds > 0 && elapsed >= config.timeout_seconds) break;  // the limit is the whole run's
@@ -233,10 +251,11 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     say("advol mesh: stalled (" + result.stop_reason + "); retry " + std::to_string(attempt) + " from the start with " + patch.dump());
     observer.begin_attempt(attempt);
     AdvanceResult retry = run_attempt(variant, config.timeout_seconds > 0 ? config.timeout_seconds - elapsed : 0.0);
-    attempts.push_back(attempt_json(patch, retry));
+    attempts.push_back(attempt_json(patch, variant, retry));
     if (better_attempt(retry, result)) {
       result = std::move(retry);
       kept = attempt;
+      kept_variant = variant;
     }
   }
 
@@ -313,9 +332,10 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"attempts", attempts},
       {"kept_attempt", kept},
       {"thin_volume_fraction", thin_fraction},
-      {"coarse_thin_volume_fraction", coarse_thin_fraction},
-      {"coarse_to_fine", first.coarse_factor > 1},
-      {"coarse_subdivision", first.coarse_factor > 1 && first.coarse_subdivision},
+      // Of the kept attempt.
+      {"coarse_thin_volume_fraction", coarse_sizing_of(kept_variant).thin_fraction},
+      {"coarse_to_fine", kept_variant.coarse_factor > 1},
+      {"coarse_subdivision", kept_variant.coarse_factor > 1 && kept_variant.coarse_subdivision},
   };
   // Exact, so the checks above hold for the written coordinates too.
   if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))
