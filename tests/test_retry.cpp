@@ -32,10 +32,15 @@ TEST_CASE("a retry's patch merges into the config, and a patch naming another st
   CHECK(parse_mesh_config(base.resolved()).retry_on_stall == base.retry_on_stall);
   // The default config's retries parse against it.
   const MeshConfig defaults = parse_mesh_config(default_mesh_config_json());
-  CHECK(defaults.retry_on_stall.size() == 3);
+  REQUIRE(defaults.retry_on_stall.size() == 4);
   CHECK(defaults.coarse_factor == 2.0);
-  // Coarse to fine is the first attempt's alone: a stalled run is retried at l.
-  for (const auto& patch : defaults.retry_on_stall) CHECK(patched_mesh_config(defaults, patch).coarse_factor == 1.0);
+  // A stalled run is retried coarse to fine with absolute coarse lengths, then at l alone.
+  const MeshConfig absolute = patched_mesh_config(defaults, defaults.retry_on_stall[0]);
+  CHECK(absolute.coarse_factor == 2.0);
+  CHECK(defaults.coarse_lengths_scaled);
+  CHECK_FALSE(absolute.coarse_lengths_scaled);
+  for (size_t k = 1; k < defaults.retry_on_stall.size(); ++k)
+    CHECK(patched_mesh_config(defaults, defaults.retry_on_stall[k]).coarse_factor == 1.0);
 }
 
 TEST_CASE("a converged attempt is kept over a stalled one, and of stalled ones the one with less left away from T", "[config]") {
