@@ -320,6 +320,18 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     relax.max_face_distance = chord_distance;
     result.worst_tet_relaxation = relax_worst_tets(mesh, guard, in.queries.closest, relax);
     record_stage(result, "relaxation");
+    if (o.split_worst_tets && result.worst_tet_relaxation.tets_under_floors_after > 0) {
+      result.worst_tet_splits = split_worst_tets(mesh, guard, in.queries.closest, relax);
+      record_stage(result, "worst splits");
+      // A tet with three faces on M's boundary has no interior edge to split, and the relaxation
+      // may have left one flat after the peel above (bone, l = 0.5%: scaled Jacobian 0.11): peel again.
+      if (result.worst_tet_splits.tets_under_floors_after > 0 && o.final_peel_below_sj > 0) {
+        result.final_peels +=
+            peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
+        mesh.compact();
+        record_stage(result, "second peel");
+      }
+    }
   }
   if (o.collapse_stragglers && result.converged) {
     guard.rebuild();

@@ -14,6 +14,7 @@
 #include "core/advance/reach_target.h"
 #include "core/advance/straggler_collapse.h"
 #include "core/advance/worst_tet_relaxation.h"
+#include "core/advance/worst_tet_splits.h"
 #include "core/interfaces/mesh_strategies.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
@@ -97,6 +98,9 @@ struct AdvanceOptions {
   // Very last: the vertices of tets under the frozen pull's floors are moved where the worst tet of
   // their star is best (core/advance/worst_tet_relaxation.h). Off in the thesis.
   bool relax_worst_tets = false;
+  // Then, for the tets it left under those floors, interior edges split and the tets around relaxed
+  // (core/advance/worst_tet_splits.h). Off in the thesis.
+  bool split_worst_tets = false;
   // After that: boundary vertices still farther than the projection reach from T are merged into a
   // neighbour on T where the new tets keep the frozen pull's floors (core/advance/straggler_collapse.h).
   // Off in the thesis.
@@ -162,6 +166,7 @@ struct AdvanceResult {
   long long far_face_splits = 0;
   long long final_peels = 0;
   WorstTetRelaxationStats worst_tet_relaxation;
+  WorstTetSplitStats worst_tet_splits;
   StragglerCollapseStats straggler_collapses;
   long long final_edge_removals = 0;
   long long relaxed_pulls = 0;

@@ -99,14 +99,18 @@ bool relax_vertex(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& clos
   return moved;
 }
 
+}  // namespace
+
+double tet_floor_score(const TetMesh& mesh, int t, const BoundaryProjection& floors) {
+  return tet_score(mesh, t, -1, Vec3::Zero(), floors);
+}
+
 std::vector<int> tets_under_floors(const TetMesh& mesh, const BoundaryProjection& floors, const std::vector<int>& tets) {
   std::vector<int> out;
   for (int t : tets)
-    if (mesh.alive(t) && tet_score(mesh, t, -1, Vec3::Zero(), floors) < 1) out.push_back(t);
+    if (mesh.alive(t) && tet_floor_score(mesh, t, floors) < 1) out.push_back(t);
   return out;
 }
-
-}  // namespace
 
 WorstTetRelaxationStats relax_worst_tets_among(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                                const std::vector<int>& tets, const WorstTetRelaxation& o) {
@@ -135,10 +139,7 @@ std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets
 
 WorstTetRelaxationStats relax_worst_tets(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
                                          const WorstTetRelaxation& o) {
-  std::vector<int> live;
-  for (int t = 0; t < mesh.tet_slots(); ++t)
-    if (mesh.alive(t)) live.push_back(t);
-  return relax_worst_tets_among(mesh, guard, closest, live, o);
+  return relax_worst_tets_among(mesh, guard, closest, mesh.live_tets(), o);
 }
 
 }  // namespace advol

@@ -41,5 +41,9 @@ WorstTetRelaxationStats relax_worst_tets_among(TetMesh& mesh, MoveGuard& guard, 
 // Every tet that shares a vertex with one of `tets`, in slot order: the neighbourhood a relaxation of
 // those tets' vertices changes.
 std::vector<int> tets_touching(const TetMesh& mesh, const std::vector<int>& tets);
+// Tet t's shape against the floors: 1 at the floors, below 1 under one of them (the worse one).
+double tet_floor_score(const TetMesh& mesh, int t, const BoundaryProjection& floors);
+// The live ones of `tets` under the floors, in the given order.
+std::vector<int> tets_under_floors(const TetMesh& mesh, const BoundaryProjection& floors, const std::vector<int>& tets);
 
 }  // namespace advol

@@ -28,6 +28,14 @@ int TetMesh::num_live_tets() const {
   return static_cast<int>(std::count(tet_alive.begin(), tet_alive.end(), 1));
 }
 
+std::vector<int> TetMesh::live_tets() const {
+  std::vector<int> live;
+  live.reserve(tets.size());
+  for (int t = 0; t < tet_slots(); ++t)
+    if (alive(t)) live.push_back(t);
+  return live;
+}
+
 int TetMesh::add_vertex(const Vec3& p) {
   positions.push_back(p);
   vertex_tet.push_back(kNoTet);

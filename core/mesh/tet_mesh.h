@@ -47,6 +47,7 @@ class TetMesh {
   int num_vertices() const { return static_cast<int>(positions.size()); }
   int tet_slots() const { return static_cast<int>(tets.size()); }
   int num_live_tets() const;
+  std::vector<int> live_tets() const;  // the live slots, ascending
   bool alive(int t) const { return tet_alive[t] != 0; }
 
   int add_vertex(const Vec3& p);

@@ -80,9 +80,7 @@ bool children_of(const Tet& v, const Midpoints& m, const std::vector<Vec3>& p, T
 RedSubdivisionStats red_subdivide_all(TetMesh& mesh) {
   RedSubdivisionStats stats;
   const int n = mesh.num_vertices();
-  std::vector<int> live;
-  for (int t = 0; t < mesh.tet_slots(); ++t)
-    if (mesh.alive(t)) live.push_back(t);
+  const std::vector<int> live = mesh.live_tets();
   // Every edge once, sorted: the midpoint of edges[k] becomes vertex n + k.
   std::vector<std::uint64_t> edges;
   edges.reserve(6 * live.size());

@@ -26,13 +26,6 @@ std::vector<TetQuality> per_tet_quality(const TetMesh& mesh) {
 
 namespace {
 
-std::vector<int> live_tets(const TetMesh& mesh) {
-  std::vector<int> live;
-  live.reserve(mesh.tet_slots());
-  for (int t = 0; t < mesh.tet_slots(); ++t) if (mesh.alive(t)) live.push_back(t);
-  return live;
-}
-
 long vertices_used(const TetMesh& mesh, const std::vector<int>& live) {
   std::vector<char> used(mesh.num_vertices(), 0);
   for (int t : live) for (int v : mesh.tets[t]) used[v] = 1;
@@ -66,7 +59,7 @@ std::pair<double, double> finite_min_and_mean(const std::vector<double>& values)
 
 MeshQuality mesh_quality(const TetMesh& mesh) {
   MeshQuality out;
-  const std::vector<int> live = live_tets(mesh);
+  const std::vector<int> live = mesh.live_tets();
   const size_t n = live.size();
   out.tets = static_cast<long>(n);
 
@@ -99,7 +92,7 @@ MeshQuality mesh_quality(const TetMesh& mesh) {
 
 MeshQualityBrief mesh_quality_brief(const TetMesh& mesh) {
   MeshQualityBrief out;
-  const std::vector<int> live = live_tets(mesh);
+  const std::vector<int> live = mesh.live_tets();
   const size_t n = live.size();
   out.tets = static_cast<long>(n);
   std::vector<double> sj(n), min_dihedral(n), volume(n);

@@ -75,6 +75,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.projection_min_sj = adv.number("projection_min_sj", c.projection_min_sj, 0.0, 1.0);
   c.final_peel_below_sj = adv.number("final_peel_below_sj", c.final_peel_below_sj, 0.0, 1.0);
   c.relax_worst_tets = adv.boolean("relax_worst_tets", c.relax_worst_tets);
+  c.split_worst_tets = adv.boolean("split_worst_tets", c.split_worst_tets);
   c.collapse_stragglers = adv.boolean("collapse_stragglers", c.collapse_stragglers);
   c.final_edge_removal = adv.boolean("final_edge_removal", c.final_edge_removal);
   c.relax_stragglers = adv.boolean("relax_stragglers", c.relax_stragglers);
@@ -160,6 +161,7 @@ nlohmann::json MeshConfig::resolved() const {
                    {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces},
                    {"projection_min_sj", projection_min_sj},
                    {"final_peel_below_sj", final_peel_below_sj}, {"relax_worst_tets", relax_worst_tets},
+                   {"split_worst_tets", split_worst_tets},
                    {"collapse_stragglers", collapse_stragglers}, {"final_edge_removal", final_edge_removal},
                    {"relax_stragglers", relax_stragglers}, {"ear_closing_angle", ear_closing_angle},
                    {"ear_closing_min_sj", ear_closing_min_sj}, {"ear_merge_min_sj", ear_merge_min_sj}}},

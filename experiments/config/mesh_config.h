@@ -43,6 +43,7 @@ struct MeshConfig {
   double projection_min_sj = 0;         // the projection of vertices near T keeps stars at this SJ; 0: off (thesis)
   double final_peel_below_sj = 0;       // last: peel flat two- and three-face boundary tets near T; 0: off (thesis)
   bool relax_worst_tets = false;        // very last: max-min moves for the vertices of tets under the pull's floors
+  bool split_worst_tets = false;        // then interior edges of the tets still under them split, the tets around relaxed
   bool collapse_stragglers = false;     // then: vertices still away from T merge into a neighbour on T, under the pull's floors
   bool final_edge_removal = false;      // last: flips with edge removal, kept if the worst tet is no worse
   bool relax_stragglers = false;        // with the frozen pull: a second try with the tets around relaxed (vertices and far faces)

@@ -117,6 +117,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.projection_min_scaled_jacobian = config.projection_min_sj;
   o.final_peel_below_sj = config.final_peel_below_sj;
   o.relax_worst_tets = config.relax_worst_tets;
+  o.split_worst_tets = config.split_worst_tets;
   o.collapse_stragglers = config.collapse_stragglers;
   o.final_edge_removal = config.final_edge_removal;
   o.relax_stragglers = config.relax_stragglers;
@@ -320,6 +321,10 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
                                 {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
                                 {"moves", result.worst_tet_relaxation.moves}}},
+      {"worst_tet_splits", {{"tets_under_floors_before", result.worst_tet_splits.tets_under_floors_before},
+                            {"tets_under_floors_after", result.worst_tet_splits.tets_under_floors_after},
+                            {"splits", result.worst_tet_splits.splits},
+                            {"put_back", result.worst_tet_splits.put_back}}},
       {"final_edge_removals", result.final_edge_removals},
       {"straggler_collapses", {{"stragglers", result.straggler_collapses.stragglers},
                                {"collapsed", result.straggler_collapses.collapsed},
