@@ -32,7 +32,7 @@ TEST_CASE("a retry's patch merges into the config, and a patch naming another st
   CHECK(parse_mesh_config(base.resolved()).retry_on_stall == base.retry_on_stall);
   // The default config's retries parse against it.
   const MeshConfig defaults = parse_mesh_config(default_mesh_config_json());
-  REQUIRE(defaults.retry_on_stall.size() == 4);
+  REQUIRE(defaults.retry_on_stall.size() == 5);
   CHECK(defaults.coarse_factor == 2.0);
   // A stalled run is retried coarse to fine with absolute coarse lengths, then at l alone.
   const MeshConfig absolute = patched_mesh_config(defaults, defaults.retry_on_stall[0]);
