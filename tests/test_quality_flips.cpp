@@ -160,3 +160,33 @@ TEST_CASE("touch clock: a failed try stands until an operator touches one of its
   CHECK_FALSE(clock.untouched_since({apex}, tried));
   CHECK_FALSE(clock.untouched_since({m.num_vertices()}, clock.now()));  // a vertex it never saw: try
 }
+
+TEST_CASE("quality flips with floors leave no new tet under them", "[ops][flips]") {
+  TetMesh m = test::tet_ball(2);
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (!m.is_boundary_vertex(v)) m.positions[v] += 0.08 * Vec3(std::sin(3.1 * v), std::cos(1.7 * v), std::sin(0.9 * v + 1));
+  QualityFlipOptions o{0.9, 5, 1e-3};
+  o.edge_removal = true;
+  TetMesh unfloored = m;
+  const QualityFlipStats free_flips = improve_by_flips(unfloored, o);
+  const MeshQualityBrief before = mesh_quality_brief(m);
+  SECTION("floors at the mesh's worst: the worst scaled Jacobian and dihedral angle cannot fall") {
+    o.min_scaled_jacobian = before.min_sj;
+    o.min_dihedral_deg = before.min_dihedral_deg;
+    const QualityFlipStats s = improve_by_flips(m, o);
+    CHECK(s.total() > 0);
+    CHECK(s.total() <= free_flips.total());
+    const MeshQualityBrief after = mesh_quality_brief(m);
+    CHECK(after.min_sj >= before.min_sj);
+    CHECK(after.min_dihedral_deg >= before.min_dihedral_deg);
+    CHECK(m.check_invariants().ok);
+  }
+  SECTION("floors no tet reaches: no flip, where without them some are made") {
+    REQUIRE(free_flips.total() > 0);
+    o.min_scaled_jacobian = 0.999;
+    CHECK(improve_by_flips(m, o).total() == 0);
+    o.min_scaled_jacobian = 0;
+    o.min_dihedral_deg = 70.6;  // the regular tet's 70.53 degrees is the most any tet has
+    CHECK(improve_by_flips(m, o).total() == 0);
+  }
+}

@@ -344,13 +344,17 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     record_stage(result, "stragglers");
   }
   if (o.final_edge_removal) {
-    // Flips move no vertex and never touch M's boundary, so T's fit and the stall verdict stay; kept
-    // only if neither the worst scaled Jacobian nor the worst dihedral angle got worse.
+    // Flips move no vertex and never touch M's boundary, so T's fit and the stall verdict stay. Each
+    // flip's new tets keep the mesh's worst scaled Jacobian and dihedral angle (until session 25 the
+    // whole pass was undone when one flip lowered either: 9 of the 35 models at l = 2%); the pass is
+    // still undone if, by rounding, either got worse.
     const MeshQualityBrief before = mesh_quality_brief(mesh);
     TetMesh snapshot = mesh;
     QualityFlipOptions flips;
     flips.threshold = o.final_edge_removal_threshold;
     flips.edge_removal = true;
+    flips.min_scaled_jacobian = before.min_sj;
+    flips.min_dihedral_deg = before.min_dihedral_deg;
     result.final_edge_removals = improve_by_flips(mesh, flips).edge_removals;
     mesh.compact();
     const MeshQualityBrief after = mesh_quality_brief(mesh);

@@ -102,6 +102,20 @@ bool flip_may_gain(const TetMesh& m, int a, int b, const EdgeRing& w, const Qual
   return o.edge_removal && best_ring_triangulation(m, a, b, x).worst > bar;
 }
 
+// Whether every tet of `tets` (vertex quadruples in either orientation) reaches the options' floors.
+bool keep_floors(const TetMesh& m, const std::vector<std::array<int, 4>>& tets, const QualityFlipOptions& o) {
+  if (!(o.min_scaled_jacobian > 0) && !(o.min_dihedral_deg > 0)) return true;
+  for (const auto& q : tets) {
+    const Vec3 &a = m.positions[q[0]], &b = m.positions[q[1]];
+    const Vec3* c = &m.positions[q[2]];
+    const Vec3* d = &m.positions[q[3]];
+    if ((b - a).cross(*c - a).dot(*d - a) < 0) std::swap(c, d);  // the scaled Jacobian wants it positive
+    if (o.min_scaled_jacobian > 0 && tet_scaled_jacobian(a, b, *c, *d) < o.min_scaled_jacobian) return false;
+    if (o.min_dihedral_deg > 0 && tet_min_dihedral_deg(a, b, *c, *d) < o.min_dihedral_deg) return false;
+  }
+  return true;
+}
+
 struct FlipTry {
   OpResult applied;        // the flip made, if any
   bool refused = false;    // a flip with enough gain was refused: its duplicate checks look beyond t's stars
@@ -126,17 +140,30 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     const EdgeRing r = edge_ring(m, a, b);
     if (!r.ok || !r.closed) continue;
     const double before = min_shape(m, r.tets);
+    const std::vector<int>& x = r.ring;
     if (r.tets.size() == 3) {
-      if (after_32(m, a, b, r.ring) > before + o.min_gain && took(flip_32(m, a, b))) { ++s.flips_32; return out; }
+      if (after_32(m, a, b, x) > before + o.min_gain && keep_floors(m, {{x[0], x[1], x[2], a}, {x[0], x[1], x[2], b}}, o) &&
+          took(flip_32(m, a, b))) {
+        ++s.flips_32;
+        return out;
+      }
     } else if (r.tets.size() == 4) {
-      for (int k = 0; k < 2; ++k)
-        if (after_44(m, a, b, r.ring, k) > before + o.min_gain && took(flip_44(m, a, b, r.ring[k], r.ring[k + 2]))) {
+      for (int k = 0; k < 2; ++k) {
+        const int c = x[k], d = x[k + 2], p = x[k + 1], q = x[(k + 3) % 4];
+        if (after_44(m, a, b, x, k) > before + o.min_gain &&
+            keep_floors(m, {{c, d, a, p}, {c, d, p, b}, {c, d, b, q}, {c, d, q, a}}, o) && took(flip_44(m, a, b, c, d))) {
           ++s.flips_44;
           return out;
         }
+      }
     } else if (o.edge_removal) {
-      const RingTriangulation best = best_ring_triangulation(m, a, b, r.ring);
-      if (best.worst > before + o.min_gain && took(flip_edge_removal(m, a, b, best.triangles))) {
+      const RingTriangulation best = best_ring_triangulation(m, a, b, x);
+      std::vector<std::array<int, 4>> made;
+      for (const auto& tri : best.triangles) {
+        made.push_back({a, x[tri[0]], x[tri[1]], x[tri[2]]});
+        made.push_back({b, x[tri[0]], x[tri[2]], x[tri[1]]});
+      }
+      if (best.worst > before + o.min_gain && keep_floors(m, made, o) && took(flip_edge_removal(m, a, b, best.triangles))) {
         ++s.edge_removals;
         return out;
       }
@@ -153,6 +180,7 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     const double before = std::min(tet_shape(m, t), tet_shape(m, n));
     const double after = std::min({shape(m, f[0], f[1], p, q), shape(m, f[1], f[2], p, q), shape(m, f[2], f[0], p, q)});
     if (!(after > before + o.min_gain)) continue;
+    if (!keep_floors(m, {{f[0], f[1], p, q}, {f[1], f[2], p, q}, {f[2], f[0], p, q}}, o)) continue;
     // An edge p-q elsewhere would be duplicated: a walk of p's star, so only for a flip worth making.
     if (edge_exists(m, p, q)) continue;
     if (took(flip_23(m, t, i))) { ++s.flips_23; return out; }
@@ -167,7 +195,8 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o, Qu
   // A tet whose try found no flip is tried again only once a flip touched one of its vertices.
   TouchClock clock(mesh.num_vertices());
   std::vector<std::uint64_t> failed_at(mesh.tets.size(), TouchClock::kNever);
-  if (memory && (memory->threshold != o.threshold || memory->min_gain != o.min_gain || memory->edge_removal != o.edge_removal)) {
+  if (memory && (memory->threshold != o.threshold || memory->min_gain != o.min_gain || memory->edge_removal != o.edge_removal ||
+                 memory->min_scaled_jacobian != o.min_scaled_jacobian || memory->min_dihedral_deg != o.min_dihedral_deg)) {
     memory->snapshot.forget();  // made with other options: nothing it remembers holds
     memory->fruitless.clear();
   }
@@ -205,6 +234,8 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o, Qu
     memory->threshold = o.threshold;
     memory->min_gain = o.min_gain;
     memory->edge_removal = o.edge_removal;
+    memory->min_scaled_jacobian = o.min_scaled_jacobian;
+    memory->min_dihedral_deg = o.min_dihedral_deg;
     memory->fruitless.clear();
     for (int t = 0; t < static_cast<int>(failed_at.size()) && t < mesh.tet_slots(); ++t)
       if (mesh.alive(t) && clock.untouched_since(mesh.tets[t], failed_at[t])) memory->fruitless.push_back(t);

@@ -17,6 +17,10 @@ struct QualityFlipOptions {
   int max_passes = 3;       // a pass that flips nothing ends the loop early
   double min_gain = 1e-3;   // required improvement of the minimum mean ratio
   bool edge_removal = false;  // also remove edges with 5 to 7 tets
+  // Floors every new tet of a flip must reach (0: none): a flip that lifts its worst mean ratio may
+  // still leave a tet with a smaller scaled Jacobian or dihedral angle than any in the mesh.
+  double min_scaled_jacobian = 0;
+  double min_dihedral_deg = 0;
 };
 
 struct QualityFlipStats {
@@ -33,6 +37,7 @@ struct QualityFlipMemory {
   ChangeSnapshot snapshot;  // flips depend on positions and topology alone
   double threshold = -1, min_gain = -1;  // what the tries were made with
   bool edge_removal = false;
+  double min_scaled_jacobian = 0, min_dihedral_deg = 0;
   std::vector<int> fruitless;  // tet slots
 };
 
