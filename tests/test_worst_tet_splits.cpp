@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "core/advance/move_guard.h"
 #include "core/advance/worst_tet_relaxation.h"
@@ -46,6 +47,21 @@ TetMesh octahedron_with_flat_side() {
   return m;
 }
 
+// A mesh whose own boundary is T for the guard, with every boundary vertex pinned (PointSetTarget).
+struct PinnedMesh {
+  TetMesh mesh;
+  TriMesh target;
+  AabbTree tree;
+  MoveGuard guard;
+  PointSetTarget pinned;
+  explicit PinnedMesh(TetMesh m)
+      : mesh(std::move(m)), target(mesh.boundary_surface()), tree(face_boxes(target)),
+        guard(mesh, target, tree, 1.0, GuardOptions{8}) {
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (guard.boundary().is_boundary_vertex(v)) pinned.points.push_back(mesh.positions[v]);
+  }
+};
+
 WorstTetRelaxation floors(double min_sj, double min_dihedral) {
   WorstTetRelaxation r;
   r.floors.min_scaled_jacobian = min_sj;
@@ -57,12 +73,10 @@ WorstTetRelaxation floors(double min_sj, double min_dihedral) {
 }  // namespace
 
 TEST_CASE("a flat tet whose vertices are all pinned to T is lifted by splitting its interior edge", "[advance]") {
-  TetMesh m = octahedron_with_flat_side();
-  const TriMesh target = m.boundary_surface();
-  const AabbTree tree(face_boxes(target));
-  MoveGuard guard(m, target, tree, 1.0, GuardOptions{8});
-  PointSetTarget pinned;
-  pinned.points = m.positions;
+  PinnedMesh octahedron(octahedron_with_flat_side());
+  TetMesh& m = octahedron.mesh;
+  MoveGuard& guard = octahedron.guard;
+  const PointSetTarget& pinned = octahedron.pinned;
   const WorstTetRelaxation relaxation = floors(0.2, 15);
   const double before = mesh_quality(m).scaled_jacobian.min;
   REQUIRE(before < 0.2);
@@ -90,33 +104,22 @@ TEST_CASE("a flat tet whose vertices are all pinned to T is lifted by splitting 
 }
 
 TEST_CASE("the splits leave the mesh valid and its worst tet no worse; without a tet under the floors nothing happens", "[advance]") {
-  TetMesh m = octahedron_with_flat_side();
-  const TriMesh target = m.boundary_surface();
-  const AabbTree tree(face_boxes(target));
-  MoveGuard guard(m, target, tree, 1.0, GuardOptions{8});
-  PointSetTarget pinned;
-  pinned.points = m.positions;
   SECTION("no tet under the floors: nothing is tried") {
-    const std::vector<Vec3> positions = m.positions;
-    const WorstTetSplitStats s = split_worst_tets(m, guard, pinned, floors(0.05, 1));
+    PinnedMesh octahedron(octahedron_with_flat_side());
+    const std::vector<Vec3> positions = octahedron.mesh.positions;
+    const WorstTetSplitStats s = split_worst_tets(octahedron.mesh, octahedron.guard, octahedron.pinned, floors(0.05, 1));
     CHECK(s.tets_under_floors_before == 0);
     CHECK(s.splits + s.put_back == 0);
-    CHECK(m.positions == positions);
+    CHECK(octahedron.mesh.positions == positions);
   }
   SECTION("an icosphere ball under floors no tet reaches: splits tried, kept or put back") {
-    TetMesh ball = IcosphereStart(IcosphereOptions{}).build(Vec3::Zero(), 1.0);
-    const TriMesh ball_target = ball.boundary_surface();
-    const AabbTree ball_tree(face_boxes(ball_target));
-    MoveGuard ball_guard(ball, ball_target, ball_tree, 1.0, GuardOptions{8});
-    PointSetTarget ball_pinned;
-    for (int v = 0; v < ball.num_vertices(); ++v)
-      if (ball_guard.boundary().is_boundary_vertex(v)) ball_pinned.points.push_back(ball.positions[v]);
-    const double worst = mesh_quality(ball).scaled_jacobian.min, volume = ball.total_volume();
-    const WorstTetSplitStats s = split_worst_tets(ball, ball_guard, ball_pinned, floors(0.99, 0));
+    PinnedMesh ball(IcosphereStart(IcosphereOptions{}).build(Vec3::Zero(), 1.0));
+    const double worst = mesh_quality(ball.mesh).scaled_jacobian.min, volume = ball.mesh.total_volume();
+    const WorstTetSplitStats s = split_worst_tets(ball.mesh, ball.guard, ball.pinned, floors(0.99, 0));
     CHECK(s.tets_under_floors_before > 0);
     CHECK(s.splits + s.put_back > 0);
     // Kept splits only ever raise a neighbourhood's worst tet, so the mesh's cannot fall.
-    CHECK(mesh_quality(ball).scaled_jacobian.min >= worst);
-    test::require_valid(ball, volume);
+    CHECK(mesh_quality(ball.mesh).scaled_jacobian.min >= worst);
+    test::require_valid(ball.mesh, volume);
   }
 }
