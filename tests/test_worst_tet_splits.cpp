@@ -103,7 +103,7 @@ TEST_CASE("a flat tet whose vertices are all pinned to T is lifted by splitting 
   CHECK(sorted_faces(boundary_before) == sorted_faces(boundary_after));
 }
 
-TEST_CASE("the splits leave the mesh valid and its worst tet no worse; without a tet under the floors nothing happens", "[advance]") {
+TEST_CASE("the splits leave the mesh valid and its worst tet no worse, and without a tet under the floors nothing happens", "[advance]") {
   SECTION("no tet under the floors: nothing is tried") {
     PinnedMesh octahedron(octahedron_with_flat_side());
     const std::vector<Vec3> positions = octahedron.mesh.positions;
