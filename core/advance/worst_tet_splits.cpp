@@ -63,10 +63,14 @@ bool split_and_relax(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& c
 }  // namespace
 
 WorstTetSplitStats split_worst_tets(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& closest,
-                                    const WorstTetRelaxation& relaxation) {
+                                    const WorstTetRelaxation& relaxation, int max_tets) {
   WorstTetSplitStats stats;
   const std::vector<int> bad = tets_under_floors(mesh, relaxation.floors, mesh.live_tets());
-  stats.tets_under_floors_before = static_cast<long long>(bad.size());
+  stats.tets_under_floors_before = stats.tets_under_floors_after = static_cast<long long>(bad.size());
+  if (static_cast<int>(bad.size()) > max_tets) {
+    stats.skipped = true;
+    return stats;
+  }
   for (int t : bad) {
     // A kept split reuses slots: the tet there now may be another one, under the floors or not.
     if (!mesh.alive(t) || tet_floor_score(mesh, t, relaxation.floors) >= 1) continue;
