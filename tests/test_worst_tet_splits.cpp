@@ -115,11 +115,21 @@ TEST_CASE("the splits leave the mesh valid and its worst tet no worse, and witho
   SECTION("an icosphere ball under floors no tet reaches: splits tried, kept or put back") {
     PinnedMesh ball(IcosphereStart(IcosphereOptions{}).build(Vec3::Zero(), 1.0));
     const double worst = mesh_quality(ball.mesh).scaled_jacobian.min, volume = ball.mesh.total_volume();
-    const WorstTetSplitStats s = split_worst_tets(ball.mesh, ball.guard, ball.pinned, floors(0.99, 0));
-    CHECK(s.tets_under_floors_before > 0);
+    const WorstTetSplitStats s = split_worst_tets(ball.mesh, ball.guard, ball.pinned, floors(0.99, 0), 1000);
+    CHECK(s.tets_under_floors_before > 32);
+    CHECK_FALSE(s.skipped);
     CHECK(s.splits + s.put_back > 0);
     // Kept splits only ever raise a neighbourhood's worst tet, so the mesh's cannot fall.
     CHECK(mesh_quality(ball.mesh).scaled_jacobian.min >= worst);
     test::require_valid(ball.mesh, volume);
+  }
+  SECTION("more tets under the floors than max_tets: none is tried") {
+    PinnedMesh ball(IcosphereStart(IcosphereOptions{}).build(Vec3::Zero(), 1.0));
+    const std::vector<Vec3> positions = ball.mesh.positions;
+    const WorstTetSplitStats s = split_worst_tets(ball.mesh, ball.guard, ball.pinned, floors(0.99, 0), 32);
+    CHECK(s.skipped);
+    CHECK(s.splits + s.put_back == 0);
+    CHECK(s.tets_under_floors_after == s.tets_under_floors_before);
+    CHECK(ball.mesh.positions == positions);
   }
 }
