@@ -308,11 +308,12 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.relaxed_splits += s.relaxed_splits;
     record_stage(result, "reach");
   }
-  if (o.final_peel_below_sj > 0) {
-    result.final_peels = peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
+  auto peel = [&](const char* stage) {
+    result.final_peels += peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
     mesh.compact();
-    record_stage(result, "peel");
-  }
+    record_stage(result, stage);
+  };
+  if (o.final_peel_below_sj > 0) peel("peel");
   if (o.relax_worst_tets) {
     guard.rebuild();
     WorstTetRelaxation relax;
@@ -325,12 +326,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       record_stage(result, "worst splits");
       // A tet with three faces on M's boundary has no interior edge to split, and the relaxation
       // may have left one flat after the peel above (bone, l = 0.5%: scaled Jacobian 0.11): peel again.
-      if (result.worst_tet_splits.tets_under_floors_after > 0 && o.final_peel_below_sj > 0) {
-        result.final_peels +=
-            peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
-        mesh.compact();
-        record_stage(result, "second peel");
-      }
+      if (result.worst_tet_splits.tets_under_floors_after > 0 && o.final_peel_below_sj > 0) peel("second peel");
     }
   }
   if (o.collapse_stragglers && result.converged) {

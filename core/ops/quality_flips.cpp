@@ -79,15 +79,49 @@ RingTriangulation best_ring_triangulation(const TetMesh& m, int a, int b, const 
   return out;
 }
 
-// The worst shape the 3-2 flip of edge ab leaves (its link ring x of 3 vertices, in ring order).
-double after_32(const TetMesh& m, int a, int b, const std::vector<int>& x) {
-  return std::min(shape(m, x[0], x[1], x[2], a), shape(m, x[0], x[1], x[2], b));
+// The tets a flip makes, as vertex quadruples (either orientation): scored by worst_shape before the
+// flip, checked against the floors (keep_floors), then made by the flip itself.
+using Quad = std::array<int, 4>;
+
+// The 3-2 flip of edge ab (its link ring x of 3 vertices, in ring order).
+std::array<Quad, 2> tets_32(int a, int b, const std::vector<int>& x) {
+  return {{{x[0], x[1], x[2], a}, {x[0], x[1], x[2], b}}};
 }
 
-// The worst shape the 4-4 flip of edge ab onto the diagonal x[k] x[k + 2] of its link ring x leaves.
-double after_44(const TetMesh& m, int a, int b, const std::vector<int>& x, int k) {
+// The 4-4 flip of edge ab onto the diagonal x[k] x[k + 2] of its link ring x.
+std::array<Quad, 4> tets_44(int a, int b, const std::vector<int>& x, int k) {
   const int c = x[k], d = x[k + 2], p = x[k + 1], q = x[(k + 3) % 4];
-  return std::min({shape(m, c, d, a, p), shape(m, c, d, p, b), shape(m, c, d, b, q), shape(m, c, d, q, a)});
+  return {{{c, d, a, p}, {c, d, p, b}, {c, d, b, q}, {c, d, q, a}}};
+}
+
+// The 2-3 flip of face f, between apexes p and q.
+std::array<Quad, 3> tets_23(const std::array<int, 3>& f, int p, int q) {
+  return {{{f[0], f[1], p, q}, {f[1], f[2], p, q}, {f[2], f[0], p, q}}};
+}
+
+// The removal of edge ab by a triangulation of its link ring x (ring indices, best_ring_triangulation's).
+std::vector<Quad> tets_of_removal(int a, int b, const std::vector<int>& x, const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<Quad> tets;
+  for (const auto& tri : triangles) {
+    tets.push_back({a, x[tri[0]], x[tri[1]], x[tri[2]]});
+    tets.push_back({b, x[tri[0]], x[tri[2]], x[tri[1]]});
+  }
+  return tets;
+}
+
+template <class Quads>
+double worst_shape(const TetMesh& m, const Quads& tets) {
+  double q = std::numeric_limits<double>::infinity();
+  for (const Quad& t : tets) q = std::min(q, shape(m, t[0], t[1], t[2], t[3]));
+  return q;
+}
+
+// The worst shape the 3-2 flip of edge ab leaves.
+double after_32(const TetMesh& m, int a, int b, const std::vector<int>& x) { return worst_shape(m, tets_32(a, b, x)); }
+
+// The worst shape the 4-4 flip of edge ab onto the diagonal x[k] x[k + 2] leaves.
+double after_44(const TetMesh& m, int a, int b, const std::vector<int>& x, int k) {
+  return worst_shape(m, tets_44(a, b, x, k));
 }
 
 // Whether a flip of edge ab could gain, judged on the ring found by walking from the tet: the same
@@ -102,10 +136,11 @@ bool flip_may_gain(const TetMesh& m, int a, int b, const EdgeRing& w, const Qual
   return o.edge_removal && best_ring_triangulation(m, a, b, x).worst > bar;
 }
 
-// Whether every tet of `tets` (vertex quadruples in either orientation) reaches the options' floors.
-bool keep_floors(const TetMesh& m, const std::vector<std::array<int, 4>>& tets, const QualityFlipOptions& o) {
+// Whether every tet of `tets` reaches the options' floors.
+template <class Quads>
+bool keep_floors(const TetMesh& m, const Quads& tets, const QualityFlipOptions& o) {
   if (!(o.min_scaled_jacobian > 0) && !(o.min_dihedral_deg > 0)) return true;
-  for (const auto& q : tets) {
+  for (const Quad& q : tets) {
     const Vec3 &a = m.positions[q[0]], &b = m.positions[q[1]];
     const Vec3* c = &m.positions[q[2]];
     const Vec3* d = &m.positions[q[3]];
@@ -142,28 +177,21 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     const double before = min_shape(m, r.tets);
     const std::vector<int>& x = r.ring;
     if (r.tets.size() == 3) {
-      if (after_32(m, a, b, x) > before + o.min_gain && keep_floors(m, {{x[0], x[1], x[2], a}, {x[0], x[1], x[2], b}}, o) &&
-          took(flip_32(m, a, b))) {
+      if (after_32(m, a, b, x) > before + o.min_gain && keep_floors(m, tets_32(a, b, x), o) && took(flip_32(m, a, b))) {
         ++s.flips_32;
         return out;
       }
     } else if (r.tets.size() == 4) {
-      for (int k = 0; k < 2; ++k) {
-        const int c = x[k], d = x[k + 2], p = x[k + 1], q = x[(k + 3) % 4];
-        if (after_44(m, a, b, x, k) > before + o.min_gain &&
-            keep_floors(m, {{c, d, a, p}, {c, d, p, b}, {c, d, b, q}, {c, d, q, a}}, o) && took(flip_44(m, a, b, c, d))) {
+      for (int k = 0; k < 2; ++k)
+        if (after_44(m, a, b, x, k) > before + o.min_gain && keep_floors(m, tets_44(a, b, x, k), o) &&
+            took(flip_44(m, a, b, x[k], x[k + 2]))) {
           ++s.flips_44;
           return out;
         }
-      }
     } else if (o.edge_removal) {
       const RingTriangulation best = best_ring_triangulation(m, a, b, x);
-      std::vector<std::array<int, 4>> made;
-      for (const auto& tri : best.triangles) {
-        made.push_back({a, x[tri[0]], x[tri[1]], x[tri[2]]});
-        made.push_back({b, x[tri[0]], x[tri[2]], x[tri[1]]});
-      }
-      if (best.worst > before + o.min_gain && keep_floors(m, made, o) && took(flip_edge_removal(m, a, b, best.triangles))) {
+      if (best.worst > before + o.min_gain && keep_floors(m, tets_of_removal(a, b, x, best.triangles), o) &&
+          took(flip_edge_removal(m, a, b, best.triangles))) {
         ++s.edge_removals;
         return out;
       }
@@ -178,9 +206,9 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     for (int u : m.tets[n]) if (u != f[0] && u != f[1] && u != f[2]) q = u;
     if (q < 0) continue;
     const double before = std::min(tet_shape(m, t), tet_shape(m, n));
-    const double after = std::min({shape(m, f[0], f[1], p, q), shape(m, f[1], f[2], p, q), shape(m, f[2], f[0], p, q)});
-    if (!(after > before + o.min_gain)) continue;
-    if (!keep_floors(m, {{f[0], f[1], p, q}, {f[1], f[2], p, q}, {f[2], f[0], p, q}}, o)) continue;
+    const auto made = tets_23(f, p, q);
+    if (!(worst_shape(m, made) > before + o.min_gain)) continue;
+    if (!keep_floors(m, made, o)) continue;
     // An edge p-q elsewhere would be duplicated: a walk of p's star, so only for a flip worth making.
     if (edge_exists(m, p, q)) continue;
     if (took(flip_23(m, t, i))) { ++s.flips_23; return out; }

@@ -77,12 +77,18 @@ class RunObserver : public IterationObserver {
   int attempt_ = 0;
 };
 
-// One attempt of the loop, for the summary: the patch it ran with, whether that ran coarse to fine
-// (`ran`: the config after the thin-fraction gates), and how it ended.
+// Whether an attempt ran coarse to fine and switched by subdivision (`ran`: its config after the
+// thin-fraction gates).
+nlohmann::json coarse_flags(const MeshConfig& ran) {
+  return {{"coarse_to_fine", ran.coarse_factor > 1}, {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}};
+}
+
+// One attempt of the loop, for the summary: the patch it ran with, coarse_flags, and how it ended.
 nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, const AdvanceResult& r) {
-  return {{"patch", patch}, {"coarse_to_fine", ran.coarse_factor > 1},
-          {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}, {"converged", r.converged},
-          {"stop_reason", r.stop_reason}, {"iterations", r.iterations}, {"loop_seconds", r.seconds}};
+  nlohmann::json j = {{"patch", patch}, {"converged", r.converged}, {"stop_reason", r.stop_reason},
+                      {"iterations", r.iterations}, {"loop_seconds", r.seconds}};
+  j.update(coarse_flags(ran));
+  return j;
 }
 
 nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
@@ -338,11 +344,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"attempts", attempts},
       {"kept_attempt", kept},
       {"thin_volume_fraction", thin_fraction},
-      // Of the kept attempt.
-      {"coarse_thin_volume_fraction", coarse_sizing_of(kept_variant).thin_fraction},
-      {"coarse_to_fine", kept_variant.coarse_factor > 1},
-      {"coarse_subdivision", kept_variant.coarse_factor > 1 && kept_variant.coarse_subdivision},
+      {"coarse_thin_volume_fraction", coarse_sizing_of(kept_variant).thin_fraction},  // of the kept attempt
   };
+  summary.update(coarse_flags(kept_variant));
   // Exact, so the checks above hold for the written coordinates too.
   if (!scale_exactly(result.mesh.positions, -prepared.scale_exponent))
     throw std::logic_error("the mesh cannot be scaled back to the file's units exactly");
