@@ -1,6 +1,7 @@
 // The advancing loop's parts: the move guard's refusals, activity and fronts, start shapes.
 #include <catch2/catch.hpp>
 
+#include "core/advance/boundary_fit.h"
 #include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
 #include "core/advance/boundary_projection.h"
@@ -305,12 +306,20 @@ double star_worst(const TetMesh& m, int v) {
   return worst;
 }
 
-TEST_CASE("the quality-floored projection brings a boundary vertex left short of T back onto T and keeps its star valid", "[advance]") {
-  const TriMesh far_target = sphere_surface(100);  // the guard's T: out of the way
-  const AabbTree tree(face_boxes(far_target));
+// A tet ball whose boundary vertices lie on the unit sphere T, with a guard whose own T is out of the way.
+struct BallInUnitSphere {
+  const TriMesh far_target = sphere_surface(100);
+  const AabbTree tree{face_boxes(far_target)};
   const UnitSphereTarget unit_sphere;
-  TetMesh m = test::tet_ball(2);
-  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  TetMesh mesh = test::tet_ball(2);
+  MoveGuard guard{mesh, far_target, tree, 0.5, GuardOptions{8}};
+};
+
+TEST_CASE("the quality-floored projection brings a boundary vertex left short of T back onto T and keeps its star valid", "[advance]") {
+  BallInUnitSphere ball;
+  TetMesh& m = ball.mesh;
+  MoveGuard& guard = ball.guard;
+  const UnitSphereTarget& unit_sphere = ball.unit_sphere;
   const int v = guard.boundary().boundary_vertices().front();
   const Vec3 on_sphere = m.positions[v];
   REQUIRE(unit_sphere.closest(on_sphere).distance < 1e-12);
@@ -340,6 +349,57 @@ TEST_CASE("the quality-floored projection brings a boundary vertex left short of
     CHECK(s.accepted + s.bisected + s.undone == 1);
     CHECK(star_worst(m, v) >= dented_worst);
     CHECK(all_positive(m));
+  }
+}
+
+// The ball's faces are chords of the unit sphere: every middle lies inside it. Fitted, the vertices
+// move out and the faces cross the sphere, so their middles come nearer to it.
+TEST_CASE("the boundary fit moves the vertices of a chorded ball out so that its faces straddle the sphere", "[advance]") {
+  BallInUnitSphere ball;
+  TetMesh& m = ball.mesh;
+  MoveGuard& guard = ball.guard;
+  const UnitSphereTarget& unit_sphere = ball.unit_sphere;
+  const BoundaryIndex& boundary = guard.boundary();
+  auto middle_distances = [&] {
+    double sum = 0, worst = 0;
+    for (int f = 0; f < boundary.num_faces(); ++f) {
+      const Tri& t = boundary.face(f);
+      const double d = unit_sphere.closest((m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0).distance;
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    return std::make_pair(sum / boundary.num_faces(), worst);
+  };
+  const auto [mean_before, worst_before] = middle_distances();
+  REQUIRE(mean_before > 1e-3);
+  const MeshQualityBrief quality_before = mesh_quality_brief(m);
+  const std::vector<Vec3> before = m.positions;
+  BoundaryFitOptions fit;
+  fit.share = 0.75;
+  fit.floors = {0, kInf, 0.2, 15, 4};
+
+  SECTION("the middles come nearer to T and every vertex stays within the cap, outside T") {
+    fit.max_offset = 0.5;  // out of the way
+    const MoveStats s = fit_boundary_to_target(m, guard, unit_sphere, fit);
+    CHECK(s.accepted == static_cast<long long>(boundary.boundary_vertices().size()));
+    const auto [mean_after, worst_after] = middle_distances();
+    CHECK(mean_after < 0.5 * mean_before);
+    CHECK(worst_after < worst_before);
+    double farthest_vertex = 0;
+    for (int v : boundary.boundary_vertices()) {
+      CHECK(m.positions[v].norm() > 1.0);  // out, not in: the chords lie inside
+      farthest_vertex = std::max(farthest_vertex, unit_sphere.closest(m.positions[v]).distance);
+    }
+    CHECK(farthest_vertex < worst_before);  // a vertex is never put farther out than the worst chord was in
+    for (int v = 0; v < m.num_vertices(); ++v)
+      if (!boundary.is_boundary_vertex(v)) CHECK(m.positions[v] == before[v]);
+    CHECK(all_positive(m));
+    CHECK(mesh_quality_brief(m).min_sj >= std::min(0.2, quality_before.min_sj));
+  }
+  SECTION("no vertex moves farther than the cap") {
+    fit.max_offset = 1e-4;
+    fit_boundary_to_target(m, guard, unit_sphere, fit);
+    for (int v = 0; v < m.num_vertices(); ++v) CHECK((m.positions[v] - before[v]).norm() <= 1e-4 * (1 + 1e-12));
   }
 }
 

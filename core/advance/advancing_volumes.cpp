@@ -88,9 +88,11 @@ void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
     if (mesh.vertex_tet[v] != kNoTet) scale[v] = std::min(scale[v], sizing.scale_at(mesh.positions[v]));
 }
 
-void record_stage(AdvanceResult& result, const char* stage) {
+// `since` is when the previous stage's record was taken; it moves to now (after this record's own pass).
+void record_stage(AdvanceResult& result, Clock::time_point& since_previous, const char* stage) {
   const MeshQualityBrief q = mesh_quality_brief(result.mesh);
-  result.end_stages.push_back({stage, q.min_sj, q.min_dihedral_deg});
+  result.end_stages.push_back({stage, q.min_sj, q.min_dihedral_deg, since(since_previous)});
+  since_previous = Clock::now();
 }
 
 }  // namespace
@@ -245,6 +247,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     if (o.timeout_seconds > 0 && rep.elapsed_seconds > o.timeout_seconds) { result.stop_reason = "timeout"; break; }
     if (o.max_tets > 0 && mesh.num_live_tets() > o.max_tets) { result.stop_reason = "tet cap"; break; }
   }
+  Clock::time_point stage_clock = Clock::now();  // the end's steps are timed from here
   // Boundary vertices near T go onto it (thesis 3.6; inactive ones sit up to reactivation_factor * d
   // away). Vertices frozen farther away are pulled only if asked, and only after the last refinement
   // (see below).
@@ -259,9 +262,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   auto project = [&] {
     if (o.project_at_end) result.projection_moves += project_boundary_onto_target(mesh, guard, in.queries.closest, near_target);
   };
-  record_stage(result, "loop");
+  record_stage(result, stage_clock, "loop");
   project();
-  record_stage(result, "projection");
+  record_stage(result, stage_clock, "projection");
   // Final quality pass: no vertex is active any more, so the smoother keeps the boundary on the
   // projected surface and refinement only splits and flips.
   std::vector<double>& active = mesh.vertex_attributes.get_or_add("active");
@@ -291,7 +294,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   }
   if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();
-  if (o.final_quality_passes > 0) record_stage(result, "final rounds");
+  if (o.final_quality_passes > 0) record_stage(result, stage_clock, "final rounds");
   // What the advance left short of T is pulled onto it, after the last refinement (reach_target.h).
   if (o.frozen_pull_min_scaled_jacobian > 0 && o.project_at_end) {
     guard.rebuild();
@@ -306,12 +309,12 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     result.far_face_splits += s.face_splits;
     result.relaxed_pulls += s.relaxed_pulls;
     result.relaxed_splits += s.relaxed_splits;
-    record_stage(result, "reach");
+    record_stage(result, stage_clock, "reach");
   }
   auto peel = [&](const char* stage) {
     result.final_peels += peel_flat_tets_near_target(mesh, in.queries.closest, o.final_peel_below_sj, chord_distance).peeled;
     mesh.compact();
-    record_stage(result, stage);
+    record_stage(result, stage_clock, stage);
   };
   if (o.final_peel_below_sj > 0) peel("peel");
   if (o.relax_worst_tets) {
@@ -320,10 +323,10 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     relax.floors = frozen;
     relax.max_face_distance = chord_distance;
     result.worst_tet_relaxation = relax_worst_tets(mesh, guard, in.queries.closest, relax);
-    record_stage(result, "relaxation");
+    record_stage(result, stage_clock, "relaxation");
     if (o.split_worst_tets && result.worst_tet_relaxation.tets_under_floors_after > 0) {
       result.worst_tet_splits = split_worst_tets(mesh, guard, in.queries.closest, relax);
-      record_stage(result, "worst splits");
+      record_stage(result, stage_clock, "worst splits");
       // A tet with three faces on M's boundary has no interior edge to split, and the relaxation
       // may have left one flat after the peel above (bone, l = 0.5%: scaled Jacobian 0.11): peel again.
       if (result.worst_tet_splits.tets_under_floors_after > 0 && o.final_peel_below_sj > 0) peel("second peel");
@@ -337,7 +340,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     stragglers.relaxation.max_face_distance = chord_distance;
     result.straggler_collapses = collapse_stragglers(mesh, guard, in.queries.closest, stragglers);
     mesh.compact();
-    record_stage(result, "stragglers");
+    record_stage(result, stage_clock, "stragglers");
   }
   if (o.final_edge_removal) {
     // Flips move no vertex and never touch M's boundary, so T's fit and the stall verdict stay. Each
@@ -358,7 +361,19 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       mesh = std::move(snapshot);
       result.final_edge_removals = 0;
     }
-    record_stage(result, "edge removal");
+    record_stage(result, stage_clock, "edge removal");
+  }
+  // Last, because every step above either keeps the vertices on T or puts them back: the faces,
+  // chords of T until now, are moved to straddle it (boundary_fit.h). After the verdict's own test
+  // the vertices would still count as on T: they move by at most d, under the reach of 3 d.
+  if (o.fit_boundary_share > 0 && o.project_at_end) {
+    guard.rebuild();
+    BoundaryFitOptions fit;
+    fit.share = o.fit_boundary_share;
+    fit.max_offset = o.inactive_threshold;
+    fit.floors = frozen;
+    result.boundary_fit = fit_boundary_to_target(mesh, guard, in.queries.closest, fit);
+    record_stage(result, stage_clock, "boundary fit");
   }
   // No active front left is not success if frozen vertices never reached T, or if M's boundary
   // reached T only around the mouth of a part it never entered (a leg thinner than l): every vertex

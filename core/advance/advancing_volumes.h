@@ -12,6 +12,7 @@
 #include "core/advance/ear_closing.h"
 #include "core/advance/move_guard.h"
 #include "core/advance/reach_target.h"
+#include "core/advance/boundary_fit.h"
 #include "core/advance/straggler_collapse.h"
 #include "core/advance/worst_tet_relaxation.h"
 #include "core/advance/worst_tet_splits.h"
@@ -109,6 +110,10 @@ struct AdvanceOptions {
   // (core/ops/quality_flips.h), kept only if the worst tet is no worse. Off in the thesis.
   bool final_edge_removal = false;
   double final_edge_removal_threshold = 0.8;
+  // After everything, boundary vertices move off T along their normals by this share of the mean
+  // distance of their faces' middles from T, so that the faces straddle T (core/advance/boundary_fit.h);
+  // at most d, under the frozen pull's floors. 0 = off: every vertex stays on T (thesis).
+  double fit_boundary_share = 0;
   // With the frozen pull: vertices it left away from T get a second try, pulled with the guard
   // alone and the tets around them relaxed, kept only if those keep the floors; so do faces whose
   // middle it left away from T (with split_far_faces), split at the midpoint (reach_target.h).
@@ -146,10 +151,11 @@ class IterationObserver {
 };
 
 // The worst tet after one step of the run's end, so that a loss of quality can be traced to the step
-// that made it (each is one parallel pass over the tets).
+// that made it (each is one parallel pass over the tets), and the step's time, so that its cost can.
 struct StageQuality {
-  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation", "stragglers", "edge removal"
+  std::string stage;  // "loop", "projection", "final rounds", "reach", "peel", "relaxation", "stragglers", "edge removal", "boundary fit"
   double min_scaled_jacobian = 0, min_dihedral_deg = 0;
+  double seconds = 0;  // since the previous stage's record ("loop": since the last iteration ended)
 };
 
 struct AdvanceResult {
@@ -169,6 +175,7 @@ struct AdvanceResult {
   WorstTetSplitStats worst_tet_splits;
   StragglerCollapseStats straggler_collapses;
   long long final_edge_removals = 0;
+  MoveStats boundary_fit;  // the moves of fit_boundary_share
   long long relaxed_pulls = 0;
   long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
   long long ears_closed = 0;             // summed over the iterations

@@ -20,12 +20,13 @@ BoundaryDistance boundary_vertex_distance(const TetMesh& mesh, const ClosestPoin
   return out;
 }
 
+nlohmann::json move_stats_json(const MoveStats& m) {
+  return nlohmann::json{{"accepted", m.accepted}, {"bisected", m.bisected}, {"undone", m.undone}};
+}
+
 nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, const TargetFacts& target) {
   const MeshQualityBrief q = mesh_quality_brief(mesh);
   const BoundaryDistance dist = boundary_vertex_distance(mesh, target.closest);
-  auto moves = [](const MoveStats& m) {
-    return nlohmann::json{{"accepted", m.accepted}, {"bisected", m.bisected}, {"undone", m.undone}};
-  };
   return {
       {"iteration", r.iteration},
       {"elapsed_s", r.elapsed_seconds},
@@ -38,11 +39,11 @@ nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, 
       {"active_by_ray", r.active_by_ray},
       {"frozen_vertices", r.frozen_vertices},
       {"fronts", r.fronts},
-      {"advance_moves", moves(r.advance_moves)},
+      {"advance_moves", move_stats_json(r.advance_moves)},
       {"ears", {{"candidates", r.ears.candidates}, {"closed", r.ears.closed}, {"merged", r.ears.merged},
                 {"refused_shape", r.ears.refused_shape}, {"refused_topology", r.ears.refused_topology},
                 {"refused_boundary", r.ears.refused_boundary}, {"refused_target", r.ears.refused_target}}},
-      {"smooth_moves", moves(r.smooth_moves)},
+      {"smooth_moves", move_stats_json(r.smooth_moves)},
       {"advance_refusals", {{"inverted", r.advance_refusals.inverted},
                             {"self_intersection", r.advance_refusals.self_intersection},
                             {"target_crossing", r.advance_refusals.target_crossing}}},

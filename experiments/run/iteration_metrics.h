@@ -16,6 +16,9 @@ struct TargetFacts {
 
 nlohmann::json iteration_metrics(const IterationReport& report, const TetMesh& mesh, const TargetFacts& target);
 
+// {"accepted", "bisected", "undone"}: how a batch of guarded moves went.
+nlohmann::json move_stats_json(const MoveStats& moves);
+
 // Max and mean exact distance from M's boundary vertices to T (absolute units).
 struct BoundaryDistance { double max = 0, mean = 0; };
 BoundaryDistance boundary_vertex_distance(const TetMesh& mesh, const ClosestPointQuery& closest);

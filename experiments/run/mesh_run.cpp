@@ -94,7 +94,8 @@ nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, 
 nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
   nlohmann::json out = nlohmann::json::array();
   for (const StageQuality& s : stages)
-    out.push_back({{"stage", s.stage}, {"min_sj", s.min_scaled_jacobian}, {"min_dihedral_deg", s.min_dihedral_deg}});
+    out.push_back({{"stage", s.stage}, {"min_sj", s.min_scaled_jacobian}, {"min_dihedral_deg", s.min_dihedral_deg},
+                    {"seconds", s.seconds}});
   return out;
 }
 
@@ -126,6 +127,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.split_worst_tets = config.split_worst_tets;
   o.collapse_stragglers = config.collapse_stragglers;
   o.final_edge_removal = config.final_edge_removal;
+  o.fit_boundary_share = config.fit_boundary_share;
   o.relax_stragglers = config.relax_stragglers;
   o.ear_closing.max_angle_deg = config.ear_closing_angle;
   o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
@@ -315,8 +317,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                             {"refused_quality", result.needle_collapses.refused_quality},
                             {"refused_distance", result.needle_collapses.refused_distance},
                             {"refused_intersection", result.needle_collapses.refused_intersection}}},
-      {"projection_moves", {{"accepted", result.projection_moves.accepted}, {"bisected", result.projection_moves.bisected},
-                            {"undone", result.projection_moves.undone}}},
+      {"projection_moves", move_stats_json(result.projection_moves)},
       {"far_face_splits", result.far_face_splits},
       {"final_peels", result.final_peels},
       {"relaxed_pulls", result.relaxed_pulls},
@@ -339,8 +340,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                                {"refused_quality", result.straggler_collapses.refused_quality},
                                {"refused_distance", result.straggler_collapses.refused_distance},
                                {"refused_intersection", result.straggler_collapses.refused_intersection}}},
-      {"frozen_pulls", {{"accepted", result.frozen_pulls.accepted}, {"bisected", result.frozen_pulls.bisected},
-                        {"undone", result.frozen_pulls.undone}}},
+      {"frozen_pulls", move_stats_json(result.frozen_pulls)},
+      {"boundary_fit", move_stats_json(result.boundary_fit)},
       {"attempts", attempts},
       {"kept_attempt", kept},
       {"thin_volume_fraction", thin_fraction},
