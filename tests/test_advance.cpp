@@ -484,6 +484,15 @@ TEST_CASE("reaching T at the end splits faces whose middle is away from T, with 
     CHECK(none.pulls.accepted + none.pulls.bisected == 0);
     CHECK(fresh.num_live_tets() == tets);
     CHECK(fresh.positions == positions);
+
+    // With no face that far, a chord split distance under the faces' stray splits them all the same.
+    o.chord_split_distance = far;
+    const ReachTargetStats chords = reach_target(fresh, fresh_guard, unit_sphere, no_smoothing, o);
+    CHECK(chords.face_splits > 0);
+    REQUIRE(fresh.check_invariants().ok);
+    CHECK(all_positive(fresh));
+    CHECK(count_over(face_centroid_distances(fresh, unit_sphere), far) < far_before);
+    for (int v : fresh_guard.boundary().boundary_vertices()) CHECK(unit_sphere.closest(fresh.positions[v]).distance < 1e-9);
   }
 }
 

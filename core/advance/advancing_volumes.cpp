@@ -301,6 +301,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     ReachTargetOptions reach;
     reach.pull = frozen;
     reach.face_distance = o.split_far_faces ? chord_distance : 0;
+    reach.chord_split_distance = o.chord_split_fraction * o.target_edge_length;
     reach.relax_stragglers = o.relax_stragglers;
     reach.relax_face_distance = chord_distance;
     reach.corner_distance = o.inactive_threshold;

@@ -114,6 +114,9 @@ struct AdvanceOptions {
   // distance of their faces' middles from T, so that the faces straddle T (core/advance/boundary_fit.h);
   // at most d, under the frozen pull's floors. 0 = off: every vertex stays on T (thesis).
   double fit_boundary_share = 0;
+  // With split_far_faces: the reach rounds also split boundary edges onto T where a face's middle is
+  // farther than this fraction of l from T (the far faces are those beyond max(3 d, l/4)); 0 = off.
+  double chord_split_fraction = 0;
   // With the frozen pull: vertices it left away from T get a second try, pulled with the guard
   // alone and the tets around them relaxed, kept only if those keep the floors; so do faces whose
   // middle it left away from T (with split_far_faces), split at the midpoint (reach_target.h).

@@ -246,8 +246,9 @@ ReachTargetStats reach_target(TetMesh& mesh, MoveGuard& guard, const ClosestPoin
     MoveStats moved = project_boundary_onto_target(mesh, guard, closest, o.pull);
     long long splits = 0;
     if (o.face_distance > 0) {
+      const double distance = o.chord_split_distance > 0 ? std::min(o.face_distance, o.chord_split_distance) : o.face_distance;
       splits = split_edges_onto_target(mesh, guard, closest,
-                                       edges_of_far_faces(mesh, guard.boundary(), closest, o.face_distance), o.pull);
+                                       edges_of_far_faces(mesh, guard.boundary(), closest, distance), o.pull);
       mesh.compact();  // drops the probe vertex too
       guard.rebuild();
     }

@@ -24,6 +24,10 @@ namespace advol {
 struct ReachTargetOptions {
   BoundaryProjection pull;      // which vertices, and the quality floor
   double face_distance = 0;     // absolute; faces whose centroid is farther get split (0: never)
+  // Absolute; with face_distance > 0, the rounds' splits (not the second tries below) also take faces
+  // whose centroid is farther than this, where T curves too tightly for chords of length l (0: none
+  // beyond face_distance). Cheap, and each split keeps the pull's floors.
+  double chord_split_distance = 0;
   int rounds = 5;
   // After the rounds: each vertex still away from T is pulled onto it with the guard alone and the
   // tets around it relaxed toward pull's floors (core/advance/worst_tet_relaxation.h, with boundary

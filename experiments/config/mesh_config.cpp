@@ -78,6 +78,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.split_worst_tets = adv.boolean("split_worst_tets", c.split_worst_tets);
   c.collapse_stragglers = adv.boolean("collapse_stragglers", c.collapse_stragglers);
   c.final_edge_removal = adv.boolean("final_edge_removal", c.final_edge_removal);
+  c.chord_split_fraction = adv.number("chord_split_fraction", c.chord_split_fraction, 0.0, 1.0);
   c.fit_boundary_share = adv.number("fit_boundary_share", c.fit_boundary_share, 0.0, 1.0);
   c.relax_stragglers = adv.boolean("relax_stragglers", c.relax_stragglers);
   c.ear_closing_angle = adv.number("ear_closing_angle", c.ear_closing_angle, 0.0, 120.0);
@@ -164,7 +165,7 @@ nlohmann::json MeshConfig::resolved() const {
                    {"final_peel_below_sj", final_peel_below_sj}, {"relax_worst_tets", relax_worst_tets},
                    {"split_worst_tets", split_worst_tets},
                    {"collapse_stragglers", collapse_stragglers}, {"final_edge_removal", final_edge_removal},
-                   {"fit_boundary_share", fit_boundary_share},
+                   {"chord_split_fraction", chord_split_fraction}, {"fit_boundary_share", fit_boundary_share},
                    {"relax_stragglers", relax_stragglers}, {"ear_closing_angle", ear_closing_angle},
                    {"ear_closing_min_sj", ear_closing_min_sj}, {"ear_merge_min_sj", ear_merge_min_sj}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},

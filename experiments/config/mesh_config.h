@@ -46,6 +46,7 @@ struct MeshConfig {
   bool split_worst_tets = false;        // then interior edges of the tets still under them split, the tets around relaxed
   bool collapse_stragglers = false;     // then: vertices still away from T merge into a neighbour on T, under the pull's floors
   bool final_edge_removal = false;      // last: flips with edge removal, kept if the worst tet is no worse
+  double chord_split_fraction = 0;      // with split_far_faces: also split where a face's middle strays more than this x l; 0: off
   double fit_boundary_share = 0;        // very last: vertices off T so that faces straddle it (share of the faces' stray); 0: off (thesis)
   bool relax_stragglers = false;        // with the frozen pull: a second try with the tets around relaxed (vertices and far faces)
   double ear_closing_angle = 0;         // after each advance: close concave boundary edges under this exterior angle, degrees; 0: off (thesis)

@@ -128,6 +128,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.collapse_stragglers = config.collapse_stragglers;
   o.final_edge_removal = config.final_edge_removal;
   o.fit_boundary_share = config.fit_boundary_share;
+  o.chord_split_fraction = config.chord_split_fraction;
   o.relax_stragglers = config.relax_stragglers;
   o.ear_closing.max_angle_deg = config.ear_closing_angle;
   o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
