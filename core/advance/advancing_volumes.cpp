@@ -364,9 +364,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     }
     record_stage(result, stage_clock, "edge removal");
   }
-  // Last, because every step above either keeps the vertices on T or puts them back: the faces,
-  // chords of T until now, are moved to straddle it (boundary_fit.h). After the verdict's own test
-  // the vertices would still count as on T: they move by at most d, under the reach of 3 d.
+  // Last, because the steps above put vertices back onto T: the faces, chords of T until now, are
+  // moved to straddle it (boundary_fit.h). The verdict below still counts every vertex as on T: none
+  // moves farther than d, and its reach is 3 d.
   if (o.fit_boundary_share > 0 && o.project_at_end) {
     guard.rebuild();
     BoundaryFitOptions fit;

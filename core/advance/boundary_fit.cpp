@@ -1,5 +1,7 @@
 #include "core/advance/boundary_fit.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -13,13 +15,14 @@ MoveStats fit_boundary_to_target(TetMesh& mesh, MoveGuard& guard, const ClosestP
   MoveStats stats;
   const BoundaryIndex& boundary = guard.boundary();
   const EdgeSizing local(1.0, mesh);
-  // Each face's middle and its stray toward T, once: every face is in three umbrellas.
+  // Each face's middle and its stray toward T, once: every face is in three umbrellas. Independent
+  // queries, so in parallel; the result does not depend on the thread count.
   std::vector<Vec3> stray(boundary.num_faces());
-  for (int f = 0; f < boundary.num_faces(); ++f) {
+  tbb::parallel_for(0, boundary.num_faces(), [&](int f) {
     const Tri& t = boundary.face(f);
     const Vec3 middle = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
     stray[f] = closest.closest(middle).point - middle;
-  }
+  });
   const std::vector<int> verts = boundary.boundary_vertices();
   std::vector<Vec3> destination(verts.size());
   for (size_t k = 0; k < verts.size(); ++k) {

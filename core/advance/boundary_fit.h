@@ -17,8 +17,8 @@
 // of 0.5, 0.75 and 1 on bone and duck: the mean distance is lowest at 0.75, the Hausdorff distance
 // keeps falling up to 1 (it sits where T is sharpest, which no offset along the normal fits).
 //
-// Each vertex's offset is computed from the boundary as it is before any of them moves (so the order
-// does not matter), capped at max_offset times the vertex's local length scale, and applied with the
+// Each vertex's offset is computed from the boundary as it is before any of them moves (so the offsets
+// do not depend on the order; whether the guard takes each move may), capped at max_offset times the vertex's local length scale, and applied with the
 // floor rule of boundary_projection.h (halved where the floors or the guard refuse; T itself is not a
 // wall here: the faces are meant to cross it).
 #include "core/advance/boundary_projection.h"
@@ -29,7 +29,7 @@
 namespace advol {
 
 struct BoundaryFitOptions {
-  double share = 0.5;       // of the mean stray of the umbrella's face middles, along the vertex normal
+  double share = 0.75;      // of the mean stray of the umbrella's face middles, along the vertex normal
   double max_offset = 0;    // absolute cap on a vertex's offset (times its local length scale)
   BoundaryProjection floors;  // min_scaled_jacobian, min_dihedral_deg, max_halvings
 };
