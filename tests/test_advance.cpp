@@ -310,7 +310,7 @@ double star_worst(const TetMesh& m, int v) {
 struct BallInUnitSphere {
   const TriMesh far_target = sphere_surface(100);
   const AabbTree tree{face_boxes(far_target)};
-  const UnitSphereTarget unit_sphere;
+  UnitSphereTarget unit_sphere;  // not const: clang rejects a const member whose class has no user-provided constructor
   TetMesh mesh = test::tet_ball(2);
   MoveGuard guard{mesh, far_target, tree, 0.5, GuardOptions{8}};
 };
