@@ -48,9 +48,18 @@ TEST_CASE("advol mesh converges on the sphere with the default config at a coars
   // The quality targets of issue 6 (min scaled Jacobian 0.2, min dihedral 15 degrees).
   CHECK(summary["scaled_jacobian"]["min"].get<double>() >= 0.2);
   CHECK(summary["min_dihedral_deg"].get<double>() >= 15.0);
-  // Every boundary vertex on T: only the chords of l = 10% of the diagonal stay inside T.
+  // M's boundary near T: its faces, chords of l = 10% of the diagonal, straddle T after the fit.
   CHECK(summary["distance_percent_of_diagonal"]["mesh_to_target_mean"].get<double>() < 1.0);
   CHECK(summary["fill_fraction"].get<double>() > 0.9);
+  CHECK(summary["boundary_fit"]["accepted"].get<long long>() > 0);
+  // Every end step timed, last the fit, and together no longer than the run.
+  double end_seconds = 0;
+  for (const auto& stage : summary["end_stages"]) {
+    CHECK(stage["seconds"].get<double>() >= 0);
+    end_seconds += stage["seconds"].get<double>();
+  }
+  CHECK(summary["end_stages"].back()["stage"] == "boundary fit");
+  CHECK(end_seconds <= summary["seconds"].get<double>());
   // One metrics row per iteration, and the resolved config beside the output.
   std::ifstream metrics(dir.file("sphere.metrics.jsonl"));
   int rows = 0;
