@@ -221,6 +221,31 @@ def run_one(opts, tool, model, versions):
     return record
 
 
+def measure_idle(opts, tool):
+    """The tool's peak RSS when it loads and exits at once (tools.idle_argv), cached beside its runs."""
+    run_dir = os.path.join(opts.results_dir, "idle", tool)
+    os.makedirs(run_dir, exist_ok=True)
+    m = measure.run_measured(tools.idle_argv(tool, opts), 60, run_dir, os.path.join(run_dir, "log.txt"))
+    record = {"tool": tool, "argv": tools.idle_argv(tool, opts), "peak_kb": m.get("peak_kb")}
+    with open(os.path.join(run_dir, "idle.json"), "w") as f:
+        json.dump(record, f, indent=1)
+    return record
+
+
+def idle_records(opts, tools_run):
+    """Each tool's idle peak RSS: measured again for the tools that just ran, else the cached one (or
+    measured now if there is none), so --report-only keeps the floors of the runs it reports."""
+    out = {}
+    for tool in tools.TOOLS:
+        path = os.path.join(opts.results_dir, "idle", tool, "idle.json")
+        if tool in tools_run or not os.path.exists(path):
+            out[tool] = measure_idle(opts, tool)["peak_kb"]
+        else:
+            with open(path) as f:
+                out[tool] = json.load(f).get("peak_kb")
+    return out
+
+
 def cached_records(opts):
     out = []
     root = edge_dir(opts)
@@ -255,8 +280,11 @@ def main(argv):
             for tool in opts.tools:
                 run_one(opts, tool, model, versions)
     records = cached_records(opts)
+    present = sorted({r["tool"] for r in records})
+    idle = idle_records(opts, [] if opts.report_only else [t for t in opts.tools if t in present])
+    idle = {t: kb for t, kb in idle.items() if t in present}
     order = manifest_models(opts.data_dir) if os.path.exists(os.path.join(opts.data_dir, "MANIFEST.md")) else []
-    report.write(records, opts, order)
+    report.write(records, opts, order, idle)
     print(f"peers: wrote {os.path.join(opts.out_dir, 'RESULTS.md')} and results.json ({len(records)} runs)")
 
 

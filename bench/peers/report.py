@@ -2,6 +2,7 @@
 import datetime
 import json
 import os
+import shlex
 import statistics
 
 import tools
@@ -64,7 +65,7 @@ def _table(header, rows):
     return "\n".join(lines)
 
 
-def _summary(records, models):
+def _summary(records, models, idle):
     by = {(r["tool"], r["model"]): r for r in records}
     present = [t for t in tools.TOOLS if any(r["tool"] == t for r in records)]
     rows = []
@@ -74,6 +75,9 @@ def _summary(records, models):
         ok = [r for r in runs if r["status"] == "ok"]
         q = [r["quality"] for r in meshed]
         kb_per_tet = [r["peak_kb"] / r["quality"]["tets"] for r in meshed if r.get("peak_kb") and r["quality"]["tets"]]
+        floor = idle.get(tool)
+        kb_per_tet_above = [(r["peak_kb"] - floor) / r["quality"]["tets"] for r in meshed
+                            if floor is not None and r.get("peak_kb") and r["quality"]["tets"]]
         ratios, cpu_ratios = [], []  # advol's time / this tool's, on models where both left a mesh
         for r in meshed:
             a = by.get(("advol", r["model"]))
@@ -88,6 +92,8 @@ def _summary(records, models):
                      _fmt(_median([r["peak_kb"] / 1024 for r in meshed if r.get("peak_kb")]), fixed=0),
                      _fmt(int(round(_median([x["tets"] for x in q]))) if q else None),
                      _fmt(_median(kb_per_tet), fixed=2),
+                     _fmt(floor / 1024 if floor is not None else None, fixed=0),
+                     _fmt(_median(kb_per_tet_above), fixed=2),
                      _fmt(_median([r["mean_edge"] / r["l"] for r in meshed if r.get("mean_edge")]), fixed=2),
                      _fmt(_median([x["min_sj"] for x in q]), fixed=3),
                      _fmt(_median([x["mean_sj"] for x in q]), fixed=3),
@@ -97,7 +103,7 @@ def _summary(records, models):
                      _fmt(_median([100 * x["volume_ratio"] for x in q]), fixed=1),
                      "—" if tool == "advol" or not ratios else f"{_median(ratios):.2f} / {_median(cpu_ratios):.2f} ({len(ratios)})"])
     header = ["tool", "ok", "meshed", "median time s", "max time s", "median CPU s", "median peak MB", "median tets",
-              "median KB / tet", "median mean edge / l", "median min SJ", "median mean SJ", "median min dihedral",
+              "median KB / tet", "idle MB", "median KB / tet above idle", "median mean edge / l", "median min SJ", "median mean SJ", "median min dihedral",
               "median Hausdorff %", "median mean dist %", "median volume %", "advol / tool: wall, CPU (models)"]
     return _table(header, rows)
 
@@ -116,7 +122,7 @@ def _commands(records, models):
     return "\n".join(lines)
 
 
-def write(records, opts, manifest_order):
+def write(records, opts, manifest_order, idle):
     models = [m for m in manifest_order if any(r["model"] == m for r in records)]
     models += sorted({r["model"] for r in records} - set(models))
     started = sorted(r["started"] for r in records if r.get("started"))
@@ -143,7 +149,12 @@ def write(records, opts, manifest_order):
     out += ["", "## Summary", "",
             "Medians over the models on which a tool left a mesh (\"meshed\"; \"ok\" = finished normally). "
             "advol / tool is the median, over the models where both left a mesh, of advol's wall time (and CPU "
-            "time) divided by the tool's. KB / tet = peak memory / output tets.", "", _summary(records, models), ""]
+            "time) divided by the tool's. KB / tet = peak memory / output tets. idle MB = the tool's peak memory when "
+            "it only loads (its binary and libraries; Netgen: Python and its modules) and exits: "
+            + ", ".join(f"`{' '.join(shlex.quote(os.path.basename(a) if i == 0 else a) for i, a in enumerate(tools.idle_argv(t, opts)))}`"
+                        for t in tools.TOOLS if t in idle)
+            + "; KB / tet above idle = (peak memory - idle) / output tets, what the mesh itself costs.", "",
+            _summary(records, models, idle), ""]
     unfinished = [r for r in records if r["tool"] == "advol" and r["status"] != "ok"]
     if unfinished:
         out += [f"**advol did not finish normally on {len(unfinished)} of "

@@ -105,6 +105,21 @@ def advol(model, l, run_dir, opts):
 BUILDERS = {"tetgen": tetgen, "gmsh": gmsh, "netgen": netgen, "cgal": cgal, "advol": advol}
 
 
+def idle_argv(tool, opts):
+    """A command that loads the tool as a meshing run does (its binary and libraries; for Netgen,
+    Python and the netgen modules) and exits before reading a model: its peak RSS is the floor under
+    every run of the tool, however small the mesh."""
+    if tool == "tetgen":
+        return ["tetgen", "-h"]
+    if tool == "gmsh":
+        return ["gmsh", "--version"]
+    if tool == "netgen":
+        return ["/usr/bin/python3", "-c", "import netgen.meshing, netgen.stl"]
+    if tool == "cgal":
+        return [opts.cgal]  # no arguments: prints its usage
+    return [opts.advol, "--version"]
+
+
 def _first_line(argv):
     try:
         out = subprocess.run(argv, capture_output=True, text=True, timeout=30)
