@@ -232,11 +232,12 @@ def measure_idle(opts, tool):
     return record
 
 
-def idle_records(opts, tools_run):
-    """Each tool's idle peak RSS: measured again for the tools that just ran, else the cached one (or
-    measured now if there is none), so --report-only keeps the floors of the runs it reports."""
+def idle_records(opts, tools_present, tools_run):
+    """The idle peak RSS of each tool with runs in the report: measured again for the tools that just
+    ran, else the cached one (or measured now if there is none), so --report-only keeps the floors of
+    the runs it reports."""
     out = {}
-    for tool in tools.TOOLS:
+    for tool in tools_present:
         path = os.path.join(opts.results_dir, "idle", tool, "idle.json")
         if tool in tools_run or not os.path.exists(path):
             out[tool] = measure_idle(opts, tool)["peak_kb"]
@@ -281,8 +282,7 @@ def main(argv):
                 run_one(opts, tool, model, versions)
     records = cached_records(opts)
     present = sorted({r["tool"] for r in records})
-    idle = idle_records(opts, [] if opts.report_only else [t for t in opts.tools if t in present])
-    idle = {t: kb for t, kb in idle.items() if t in present}
+    idle = idle_records(opts, present, [] if opts.report_only else opts.tools)
     order = manifest_models(opts.data_dir) if os.path.exists(os.path.join(opts.data_dir, "MANIFEST.md")) else []
     report.write(records, opts, order, idle)
     print(f"peers: wrote {os.path.join(opts.out_dir, 'RESULTS.md')} and results.json ({len(records)} runs)")

@@ -59,6 +59,13 @@ MODEL_HEADER = ["tool", "status", "time s", "CPU s", "peak MB", "tets", "mean ed
                 "min dihedral deg", "Hausdorff max %", "mean dist %", "volume %"]
 
 
+def _command(argv, program_name_only=False):
+    """An argv as a shell command line (quoted where needed), optionally with the program's path cut."""
+    if program_name_only:
+        argv = [os.path.basename(argv[0])] + list(argv[1:])
+    return " ".join(shlex.quote(a) for a in argv)
+
+
 def _table(header, rows):
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
@@ -116,7 +123,7 @@ def _commands(records, models):
         for r in sorted(records, key=lambda r: rank.get(r["model"], len(rank))):
             if r["tool"] == tool and tool not in seen:
                 seen.add(tool)
-                lines.append(f"- {tool} ({r.get('version', '')}), {r['model']}: `{' '.join(r['argv'])}`")
+                lines.append(f"- {tool} ({r.get('version', '')}), {r['model']}: `{_command(r['argv'])}`")
                 if tool == "gmsh" and r["params"].get("geo"):
                     lines.append("  with model.geo: `" + r["params"]["geo"].replace("\n", " ") + "`")
     return "\n".join(lines)
@@ -151,7 +158,7 @@ def write(records, opts, manifest_order, idle):
             "advol / tool is the median, over the models where both left a mesh, of advol's wall time (and CPU "
             "time) divided by the tool's. KB / tet = peak memory / output tets. idle MB = the tool's peak memory when "
             "it only loads (its binary and libraries; Netgen: Python and its modules) and exits: "
-            + ", ".join(f"`{' '.join(shlex.quote(os.path.basename(a) if i == 0 else a) for i, a in enumerate(tools.idle_argv(t, opts)))}`"
+            + ", ".join(f"`{_command(tools.idle_argv(t, opts), program_name_only=True)}`"
                         for t in tools.TOOLS if t in idle)
             + "; KB / tet above idle = (peak memory - idle) / output tets, what the mesh itself costs.", "",
             _summary(records, models, idle), ""]

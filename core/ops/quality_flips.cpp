@@ -177,17 +177,19 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
     const double before = min_shape(m, r.tets);
     const std::vector<int>& x = r.ring;
     if (r.tets.size() == 3) {
-      if (after_32(m, a, b, x) > before + o.min_gain && keep_floors(m, tets_32(a, b, x), o) && took(flip_32(m, a, b))) {
+      const auto made = tets_32(a, b, x);
+      if (worst_shape(m, made) > before + o.min_gain && keep_floors(m, made, o) && took(flip_32(m, a, b))) {
         ++s.flips_32;
         return out;
       }
     } else if (r.tets.size() == 4) {
-      for (int k = 0; k < 2; ++k)
-        if (after_44(m, a, b, x, k) > before + o.min_gain && keep_floors(m, tets_44(a, b, x, k), o) &&
-            took(flip_44(m, a, b, x[k], x[k + 2]))) {
+      for (int k = 0; k < 2; ++k) {
+        const auto made = tets_44(a, b, x, k);
+        if (worst_shape(m, made) > before + o.min_gain && keep_floors(m, made, o) && took(flip_44(m, a, b, x[k], x[k + 2]))) {
           ++s.flips_44;
           return out;
         }
+      }
     } else if (o.edge_removal) {
       const RingTriangulation best = best_ring_triangulation(m, a, b, x);
       if (best.worst > before + o.min_gain && keep_floors(m, tets_of_removal(a, b, x, best.triangles), o) &&
