@@ -52,7 +52,8 @@ MoveOutcome MoveGuard::move_halving(int v, const Vec3& destination, TargetCheck 
   const Vec3 start = mesh_.positions[v];
   if (!destination.allFinite()) return MoveOutcome::kUndone;
   const ScopedSeconds timer{check_seconds_};
-  const std::vector<int> star = mesh_.vertex_star(v);
+  std::vector<int>& star = star_scratch_;  // a member: no allocation per move
+  mesh_.vertex_star(v, star);
   Vec3 step = destination - start;
   for (int attempt = 0; attempt <= max_bisections; ++attempt, step *= 0.5) {
     const Vec3 p = start + step;

@@ -86,6 +86,7 @@ class MoveGuard {
   // Scratch of the umbrella checks (no allocation per call): each umbrella face's box and corners.
   mutable std::vector<Box3> umbrella_boxes_;
   mutable std::vector<Vec3> umbrella_corners_;
+  std::vector<int> star_scratch_;  // move_halving's star of the vertex it moves
 };
 
 // Boxes of a triangle mesh's faces, for an AabbTree over them.
