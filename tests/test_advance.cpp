@@ -1,6 +1,7 @@
 // The advancing loop's parts: the move guard's refusals, activity and fronts, start shapes.
 #include <catch2/catch.hpp>
 
+#include "core/advance/advancing_volumes.h"
 #include "core/advance/boundary_fit.h"
 #include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
@@ -216,6 +217,18 @@ TEST_CASE("a front vertex advances along its normal until it has stalled for the
   CHECK((advance_direction(m, boundary, target, v, 2, 2) - to_target).norm() < 1e-12);
   CHECK((advance_direction(m, boundary, target, v, 7, 2) - to_target).norm() < 1e-12);
   CHECK((advance_direction(m, boundary, target, v, 7, 0) - normal).norm() < 1e-12);  // 0: the thesis's rule
+}
+
+TEST_CASE("a final round is settled when it moves the mean quality less than the gain and the worst tet hardly at all", "[advance]") {
+  const RoundQuality before{0.700, 0.300, 20.0};
+  CHECK_FALSE(final_round_settled({before}, 0.0005));  // no round yet
+  CHECK(final_round_settled({before, {0.7004, 0.3005, 20.05}}, 0.0005));
+  CHECK(final_round_settled({before, {0.6996, 0.2995, 19.95}}, 0.0005));  // either way
+  CHECK_FALSE(final_round_settled({before, {0.7006, 0.300, 20.0}}, 0.0005));  // mean still moving
+  CHECK_FALSE(final_round_settled({before, {0.700, 0.302, 20.0}}, 0.0005));   // worst SJ moved
+  CHECK_FALSE(final_round_settled({before, {0.700, 0.300, 20.2}}, 0.0005));   // worst dihedral moved
+  // Only the last two entries count.
+  CHECK(final_round_settled({{0.5, 0.1, 5.0}, before, {0.7001, 0.300, 20.0}}, 0.0005));
 }
 
 TEST_CASE("start shapes are valid balls with the requested bounding-box diagonal", "[advance]") {

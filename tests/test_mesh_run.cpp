@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/advance/advancing_volumes.h"
 #include "core/io/tet_mesh_reader.h"
 #include "core/io/surface_reader.h"
 #include "core/quality/mesh_quality.h"
@@ -72,6 +73,37 @@ TEST_CASE("advol mesh converges on the sphere with the default config at a coars
   const auto resolved = read_json(dir.file("sphere.config.json"));
   CHECK(resolved["smoother"]["name"] == "quality");
   CHECK(resolved["target_edge_length"].get<double>() == 0.1);
+}
+
+TEST_CASE("the final rounds stop after the first round that leaves the quality settled, and run in full without a gain", "[mesh]") {
+  test::TempDir dir;
+  auto run = [&](const std::string& name, const std::string& sets) {
+    const std::string out = dir.file(name + ".mesh");
+    const int code = test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out + "' --config '" +
+                                     test::source_path("configs/default.json") +
+                                     "' --set target_edge_length=0.05 --set advance.final_quality_passes=10 " + sets +
+                                     " --set limits.timeout_seconds=300 --quiet",
+                                     dir.file(name + ".log"));
+    REQUIRE(code == 0);
+    return read_json(dir.file(name + ".summary.json"));
+  };
+  const auto with_gain = run("gain", "--set advance.final_rounds_min_gain=0.0005");
+  const int rounds = with_gain["final_rounds"].get<int>();
+  const auto& recorded = with_gain["final_round_quality"];
+  REQUIRE(rounds >= 1);
+  REQUIRE(rounds <= 10);
+  REQUIRE(static_cast<int>(recorded.size()) == rounds + 1);  // before the first round, then after each
+  std::vector<RoundQuality> quality;
+  for (const auto& r : recorded) {
+    quality.push_back({r["mean_sj"].get<double>(), r["min_sj"].get<double>(), r["min_dihedral_deg"].get<double>()});
+    // No round stops short of settled: every round but the last left the quality moving.
+    const bool settled = final_round_settled(quality, 0.0005);
+    if (static_cast<int>(quality.size()) <= rounds) CHECK_FALSE(settled);
+    else if (rounds < 10) CHECK(settled);  // stopped early: the last round settled it
+  }
+  const auto without = run("all", "--set advance.final_rounds_min_gain=0");
+  CHECK(without["final_rounds"].get<int>() == 10);
+  CHECK(without["final_round_quality"].empty());
 }
 
 TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid mesh", "[mesh]") {

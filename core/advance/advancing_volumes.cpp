@@ -97,6 +97,15 @@ void record_stage(AdvanceResult& result, Clock::time_point& since_previous, cons
 
 }  // namespace
 
+bool final_round_settled(const std::vector<RoundQuality>& rounds, double min_gain) {
+  if (rounds.size() < 2) return false;
+  const RoundQuality& before = rounds[rounds.size() - 2];
+  const RoundQuality& after = rounds.back();
+  return std::abs(after.mean_scaled_jacobian - before.mean_scaled_jacobian) < min_gain &&
+         std::abs(after.min_scaled_jacobian - before.min_scaled_jacobian) < 1e-3 &&
+         std::abs(after.min_dihedral_deg - before.min_dihedral_deg) < 0.1;
+}
+
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, IterationObserver* observer) {
   bool coarse_phase = o.coarse_factor > 1;
   AdvanceOptions loop = coarse_phase ? coarse_loop_options(o) : o;  // the loop's lengths, now
@@ -277,6 +286,11 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   // the "faces away from T" test below.
   const double chord_distance = std::max(projection_reach, 0.25 * o.target_edge_length);
   const NeedleCollapseOptions needles{o.needle_collapse_angle_deg, chord_distance};
+  auto round_quality = [&] {
+    const MeshQualityBrief q = mesh_quality_brief(mesh);
+    result.final_round_quality.push_back({q.mean_sj, q.min_sj, q.min_dihedral_deg});
+  };
+  if (o.final_rounds_min_gain > 0 && o.final_quality_passes > 0) round_quality();
   for (int k = 0; k < o.final_quality_passes; ++k) {
     if (o.needle_collapse_angle_deg > 0) {
       const NeedleCollapseStats s = collapse_boundary_needles(mesh, guard, in.queries.closest, needles);
@@ -291,6 +305,11 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     mesh.compact();
     guard.rebuild();
     project();
+    ++result.final_rounds;
+    if (o.final_rounds_min_gain > 0) {
+      round_quality();
+      if (final_round_settled(result.final_round_quality, o.final_rounds_min_gain)) break;
+    }
   }
   if (o.final_quality_passes > 0) in.refinement.refine(mesh, o.target_edge_length);
   mesh.compact();

@@ -74,6 +74,10 @@ struct AdvanceOptions {
   bool project_at_end = true;
   // After the projection: rounds of (smoother pass, refinement) with the boundary kept on its surface.
   int final_quality_passes = 0;
+  // The final rounds stop early after a round that changed the mean scaled Jacobian by less than this
+  // and neither the minimum scaled Jacobian (by 1e-3) nor the minimum dihedral angle (by 0.1 degree):
+  // a settled mesh, where each further round costs about as much for ever smaller gains. 0 = all rounds.
+  double final_rounds_min_gain = 0;
   // In each final round, boundary triangles with an angle below this many degrees lose their shortest
   // edge (core/advance/boundary_needles.h). 0 = off (thesis).
   double needle_collapse_angle_deg = 0;
@@ -161,6 +165,17 @@ struct StageQuality {
   double seconds = 0;  // since the previous stage's record ("loop": since the last iteration ended)
 };
 
+// The mesh's quality as the final rounds see it when final_rounds_min_gain decides when they stop.
+struct RoundQuality {
+  double mean_scaled_jacobian = 0, min_scaled_jacobian = 0, min_dihedral_deg = 0;
+};
+
+// Whether the last final round left the mesh settled (AdvanceOptions::final_rounds_min_gain): it
+// changed the mean scaled Jacobian by less than `min_gain`, the worst scaled Jacobian by less than
+// 1e-3 and the worst dihedral angle by less than 0.1 degree. `rounds`: the quality before the first
+// round, then after each; fewer than two entries are never settled.
+bool final_round_settled(const std::vector<RoundQuality>& rounds, double min_gain);
+
 struct AdvanceResult {
   TetMesh mesh;
   bool converged = false;
@@ -171,6 +186,9 @@ struct AdvanceResult {
   int iterations = 0;
   MoveStats projection_moves;
   NeedleCollapseStats needle_collapses;  // summed over the final rounds
+  int final_rounds = 0;                  // final rounds run (final_quality_passes, or fewer: final_rounds_min_gain)
+  // With final_rounds_min_gain: the quality before the first final round, then after each (else empty).
+  std::vector<RoundQuality> final_round_quality;
   MoveStats frozen_pulls;                // summed over the end of the run
   long long far_face_splits = 0;
   long long final_peels = 0;

@@ -68,6 +68,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.smoothing_after_refine = adv.integer("smoothing_after_refine", c.smoothing_after_refine, 0, 100);
   c.project_at_end = adv.boolean("project_at_end", c.project_at_end);
   c.final_quality_passes = adv.integer("final_quality_passes", c.final_quality_passes, 0, 100);
+  c.final_rounds_min_gain = adv.number("final_rounds_min_gain", c.final_rounds_min_gain, 0.0, 1.0);
   c.needle_collapse_angle = adv.number("needle_collapse_angle", c.needle_collapse_angle, 0.0, 60.0);
   c.frozen_pull_min_sj = adv.number("frozen_pull_min_sj", c.frozen_pull_min_sj, 0.0, 1.0);
   c.frozen_pull_min_dihedral = adv.number("frozen_pull_min_dihedral", c.frozen_pull_min_dihedral, 0.0, 70.0);
@@ -158,6 +159,7 @@ nlohmann::json MeshConfig::resolved() const {
                    {"smoothing_after_advance", smoothing_after_advance},
                    {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end},
                    {"final_quality_passes", final_quality_passes},
+                   {"final_rounds_min_gain", final_rounds_min_gain},
                    {"needle_collapse_angle", needle_collapse_angle},
                    {"frozen_pull_min_sj", frozen_pull_min_sj},
                    {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces},

@@ -99,6 +99,13 @@ nlohmann::json end_stages_json(const std::vector<StageQuality>& stages) {
   return out;
 }
 
+nlohmann::json final_round_quality_json(const std::vector<RoundQuality>& rounds) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const RoundQuality& r : rounds)
+    out.push_back({{"mean_sj", r.mean_scaled_jacobian}, {"min_sj", r.min_scaled_jacobian}, {"min_dihedral_deg", r.min_dihedral_deg}});
+  return out;
+}
+
 // The loop's options from the config, with l, d and the field's tolerance in T's units; the
 // timeout is the caller's (a retry gets what the run has left).
 AdvanceOptions advance_options(const MeshConfig& config, double l, double d, double field_tolerance) {
@@ -117,6 +124,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.smoothing_after_refine = config.smoothing_after_refine;
   o.project_at_end = config.project_at_end;
   o.final_quality_passes = config.final_quality_passes;
+  o.final_rounds_min_gain = config.final_rounds_min_gain;
   o.needle_collapse_angle_deg = config.needle_collapse_angle;
   o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
@@ -335,6 +343,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                             {"put_back", result.worst_tet_splits.put_back},
                             {"skipped", result.worst_tet_splits.skipped}}},
       {"final_edge_removals", result.final_edge_removals},
+      {"final_rounds", result.final_rounds},
+      {"final_round_quality", final_round_quality_json(result.final_round_quality)},
       {"straggler_collapses", {{"stragglers", result.straggler_collapses.stragglers},
                                {"collapsed", result.straggler_collapses.collapsed},
                                {"refused_topology", result.straggler_collapses.refused_topology},
