@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <random>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include "core/quality/stats.h"
 #include "core/quality/surface_distance.h"
 #include "core/quality/tet_quality.h"
+#include "mesh_builders.h"
 #include "test_support.h"
 
 using namespace advol;
@@ -367,6 +369,48 @@ TEST_CASE("the per-iteration brief of mesh quality is mesh_quality's figures bit
   CHECK(brief.inverted == 1);
   CHECK(brief.degenerate == 1);
   CHECK(brief.min_sj < 0);
+}
+
+TEST_CASE("the brief's min dihedral angle, measured only on tets whose scaled Jacobian allows one below 25 degrees, is every tet's minimum", "[quality]") {
+  // A tet's dihedral angles are all at least asin(sj / sqrt 2): the brief measures the others only
+  // when none of the low-sj tets is below that. Each case compares with measuring every tet.
+  auto every_tet_min = [](const TetMesh& m) {
+    double least = std::numeric_limits<double>::infinity();
+    for (int t : m.live_tets()) {
+      const Tet& v = m.tets[t];
+      least = std::min(least, tet_min_dihedral_deg(m.positions[v[0]], m.positions[v[1]], m.positions[v[2]], m.positions[v[3]]));
+    }
+    return least;
+  };
+  SECTION("a jittered grid: its worst tet is among the low-sj ones") {
+    const TetMesh m = jittered_grid(6);
+    CHECK(mesh_quality_brief(m).min_dihedral_deg == every_tet_min(m));
+  }
+  SECTION("a regular tet: no low-sj tet, so every tet is measured") {
+    const TetMesh m = test::single_tet(Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1));
+    const double brief = mesh_quality_brief(m).min_dihedral_deg;
+    CHECK(brief == every_tet_min(m));
+    CHECK(brief == Approx(70.528779).epsilon(1e-6));  // acos(1/3)
+  }
+  SECTION("low-sj tets whose angles are all above the bound: the good tets are measured too") {
+    // A regular tet beside a needle (sj 0.012, angles 60-90 degrees) and a flatter tet (sj 0.70,
+    // a 54-degree angle): the minimum is the flatter tet's, among those the first pass skips.
+    TetMesh m = test::single_tet(Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1));
+    const int n = m.add_vertex(Vec3(10, 0, 0));
+    m.add_vertex(Vec3(11, 0, 0));
+    m.add_vertex(Vec3(10.5, 0.866, 0));
+    m.add_vertex(Vec3(10.5, 0.289, 10));  // a tall needle over an equilateral triangle
+    test::add_positive_tet(m, {n, n + 1, n + 2, n + 3});
+    const int g = m.add_vertex(Vec3(20, 0, 0));
+    m.add_vertex(Vec3(21, 0, 0));
+    m.add_vertex(Vec3(20.5, 0.866, 0));
+    m.add_vertex(Vec3(20.5, 0.289, 0.4));
+    test::add_positive_tet(m, {g, g + 1, g + 2, g + 3});
+    m.rebuild_adjacency();
+    const double brief = mesh_quality_brief(m).min_dihedral_deg;
+    CHECK(brief == every_tet_min(m));
+    CHECK(brief == Approx(54.15).epsilon(1e-3));
+  }
 }
 
 TEST_CASE("Hausdorff distance between an icosphere and the same scaled by 1.01 is 0.01", "[quality]") {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -90,17 +91,47 @@ MeshQuality mesh_quality(const TetMesh& mesh) {
   return out;
 }
 
+namespace {
+
+// The smallest finite min dihedral angle of the live tets, measuring only the tets that can hold it.
+// At a corner a of edge ab, 6V = |ab| |ac| |ad| sin(bac) sin(bad) sin(phi_ab), so a tet's scaled
+// Jacobian (the least corner's, times sqrt 2) bounds each of its dihedral angles: sin(phi) >= sj /
+// sqrt 2. Tets with sj >= kBoundSj thus have no dihedral angle below asin(kBoundSj / sqrt 2) = 25.1
+// degrees; when a worse tet is found among the others, the rest are not measured (the per-iteration
+// metrics measured every tet's six angles: 4% of a run). The same value as measuring every tet.
+double min_dihedral_of_live(const TetMesh& mesh, const std::vector<int>& live, const std::vector<double>& sj) {
+  constexpr double kBoundSj = 0.6;
+  constexpr double kDegreesPerRadian = 57.29577951308232;
+  const double bound_deg = std::asin(kBoundSj / std::sqrt(2.0)) * kDegreesPerRadian - 1e-3;  // margin for rounding
+  auto min_over = [&](bool low_sj) {
+    std::vector<double> min_dihedral(live.size(), std::numeric_limits<double>::quiet_NaN());
+    measure_live_tets(mesh, live, [&](size_t k, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+      const bool low = !(sj[k] >= kBoundSj);  // NaN counts as low: measured first
+      if (low == low_sj) min_dihedral[k] = tet_min_dihedral_deg(a, b, c, d);
+    });
+    double least = std::numeric_limits<double>::infinity();
+    for (double v : min_dihedral)
+      if (std::isfinite(v)) least = std::min(least, v);
+    return least;
+  };
+  const double low = min_over(true);
+  if (low <= bound_deg) return low;
+  const double least = std::min(low, min_over(false));
+  return std::isfinite(least) ? least : 0.0;  // 0 if none is finite, as finite_min_and_mean
+}
+
+}  // namespace
+
 MeshQualityBrief mesh_quality_brief(const TetMesh& mesh) {
   MeshQualityBrief out;
   const std::vector<int> live = mesh.live_tets();
   const size_t n = live.size();
   out.tets = static_cast<long>(n);
-  std::vector<double> sj(n), min_dihedral(n), volume(n);
+  std::vector<double> sj(n), volume(n);
   std::vector<signed char> orientation(n);
   measure_live_tets(mesh, live, [&](size_t k, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-    // The values tet_quality() gives for these measures (its min dihedral bit for bit).
+    // The values tet_quality() gives for these measures (its min dihedral, below, bit for bit).
     sj[k] = tet_scaled_jacobian(a, b, c, d);
-    min_dihedral[k] = tet_min_dihedral_deg(a, b, c, d);
     volume[k] = tet_signed_volume(a, b, c, d);
     orientation[k] = static_cast<signed char>(orient3d(a, b, c, d));
   });
@@ -111,7 +142,7 @@ MeshQualityBrief mesh_quality_brief(const TetMesh& mesh) {
   }
   out.total_volume = deterministic_sum(volume);
   std::tie(out.min_sj, out.mean_sj) = finite_min_and_mean(sj);
-  out.min_dihedral_deg = finite_min_and_mean(min_dihedral).first;
+  out.min_dihedral_deg = min_dihedral_of_live(mesh, live, sj);
   return out;
 }
 
