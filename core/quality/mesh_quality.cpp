@@ -97,8 +97,8 @@ namespace {
 // At a corner a of edge ab, 6V = |ab| |ac| |ad| sin(bac) sin(bad) sin(phi_ab), so a tet's scaled
 // Jacobian (the least corner's, times sqrt 2) bounds each of its dihedral angles: sin(phi) >= sj /
 // sqrt 2. Tets with sj >= kBoundSj thus have no dihedral angle below asin(kBoundSj / sqrt 2) = 25.1
-// degrees; when a worse tet is found among the others, the rest are not measured (the per-iteration
-// metrics measured every tet's six angles: 4% of a run). The same value as measuring every tet.
+// degrees; when a worse tet is found among the others, the rest are not measured (measuring every
+// tet cost the per-iteration metrics 4% of a run on duck). The same value as measuring every tet.
 double min_dihedral_of_live(const TetMesh& mesh, const std::vector<int>& live, const std::vector<double>& sj) {
   constexpr double kBoundSj = 0.6;
   constexpr double kDegreesPerRadian = 57.29577951308232;

@@ -36,7 +36,7 @@ struct MeshConfig {
   int smoothing_after_refine = 1;
   bool project_at_end = true;
   int final_quality_passes = 0;
-  double final_rounds_min_gain = 0;  // stop the final rounds once one gains less mean SJ; 0: all rounds
+  double final_rounds_min_gain = 0;  // stop the final rounds after one that changes mean SJ less; 0: all rounds
   double needle_collapse_angle = 0;  // degrees; 0: off (thesis)
   double frozen_pull_min_sj = 0;        // pull vertices frozen short of T onto it, stars kept at this SJ; 0: off (thesis)
   double frozen_pull_min_dihedral = 0;  // ... and at this dihedral angle, degrees
