@@ -1,12 +1,23 @@
 #include "core/geometry/aabb_tree.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace advol {
 
 namespace {
+
 constexpr int kLeafSize = 4;
+
+// How many nodes build_node makes for `count` boxes (it splits at the median until a leaf holds at
+// most kLeafSize): reserved up front, so the node array is never regrown (it was reallocated once,
+// doubling, for every tree).
+int node_count(int count, int leaf_size) {
+  if (count <= leaf_size) return 1;
+  return 1 + node_count(count / 2, leaf_size) + node_count(count - count / 2, leaf_size);
 }
+
+}  // namespace
 
 void AabbTree::build(const std::vector<Box3>& boxes) {
   nodes_.clear();
@@ -15,8 +26,10 @@ void AabbTree::build(const std::vector<Box3>& boxes) {
   if (boxes.empty()) return;
   std::vector<Vec3> centres(boxes.size());
   for (size_t i = 0; i < boxes.size(); ++i) centres[i] = boxes[i].centre();
-  nodes_.reserve(2 * boxes.size() / kLeafSize + 2);
+  const int reserved = node_count(static_cast<int>(boxes.size()), kLeafSize);
+  nodes_.reserve(reserved);
   build_node(boxes, centres, 0, static_cast<int>(boxes.size()));
+  assert(static_cast<int>(nodes_.size()) == reserved);  // the count mirrors build_node's splits
 }
 
 int AabbTree::build_node(const std::vector<Box3>& boxes, std::vector<Vec3>& centres, int first, int count) {

@@ -47,11 +47,9 @@ OneSidedDistance summarize_distances(const std::vector<Vec3>& samples, const std
 }  // namespace
 
 std::vector<Vec3> sample_surface(const TriMesh& surface, double area_per_sample) {
-  std::vector<Vec3> out;
   // Used vertices, in id order.
   std::vector<char> used(surface.vertices.size(), 0);
   for (const auto& f : surface.faces) for (int v : f) used[v] = 1;
-  for (size_t v = 0; v < used.size(); ++v) if (used[v]) out.push_back(surface.vertices[v]);
   // Each undirected edge once, in sorted order.
   std::vector<std::array<int, 2>> edges;
   edges.reserve(3 * surface.faces.size());
@@ -59,6 +57,13 @@ std::vector<Vec3> sample_surface(const TriMesh& surface, double area_per_sample)
     for (int k = 0; k < 3; ++k) edges.push_back({std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])});
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // The exact count first: grown by doubling, the samples of the run's final evaluation were its
+  // largest allocation (camile_hand: 12.6 MB of a 34.7 MB heap peak).
+  size_t count = static_cast<size_t>(std::count(used.begin(), used.end(), 1)) + edges.size();
+  for (const auto& f : surface.faces) count += static_cast<size_t>(face_sample_count(face_area(surface, f), area_per_sample));
+  std::vector<Vec3> out;
+  out.reserve(count);
+  for (size_t v = 0; v < used.size(); ++v) if (used[v]) out.push_back(surface.vertices[v]);
   for (const auto& e : edges) out.push_back(0.5 * (surface.vertices[e[0]] + surface.vertices[e[1]]));
   // Inside each face: a golden-ratio lattice on the unit square, mapped to the triangle by the
   // area-preserving square-root warp. Deterministic and evenly spread for any count.
@@ -118,10 +123,13 @@ SurfaceDistance surface_distance(const TriMesh& mesh_boundary, const TriMesh& ta
       throw InputError("surface distance: sample spacing " + std::to_string(std::sqrt(out.area_per_sample)) +
                        " is too small for a surface of area " + std::to_string(total_area(*s)));
   }
-  const std::vector<Vec3> mesh_samples = sample_surface(mesh_boundary, out.area_per_sample);
-  const std::vector<Vec3> target_samples = sample_surface(target, out.area_per_sample);
-  out.mesh_to_target = summarize_distances(mesh_samples, distances_to_surface(mesh_samples, target));
-  out.target_to_mesh = summarize_distances(target_samples, distances_to_surface(target_samples, mesh_boundary));
+  // One side at a time, so that only one side's samples and distances are held at once.
+  auto one_side = [&](const TriMesh& from, const TriMesh& to) {
+    const std::vector<Vec3> samples = sample_surface(from, out.area_per_sample);
+    return summarize_distances(samples, distances_to_surface(samples, to));
+  };
+  out.mesh_to_target = one_side(mesh_boundary, target);
+  out.target_to_mesh = one_side(target, mesh_boundary);
   out.hausdorff = std::max(out.mesh_to_target.max, out.target_to_mesh.max);
   return out;
 }
