@@ -225,8 +225,9 @@ def measure_idle(opts, tool):
     """The tool's peak RSS when it loads and exits at once (tools.idle_argv), cached beside its runs."""
     run_dir = os.path.join(opts.results_dir, "idle", tool)
     os.makedirs(run_dir, exist_ok=True)
-    m = measure.run_measured(tools.idle_argv(tool, opts), 60, run_dir, os.path.join(run_dir, "log.txt"))
-    record = {"tool": tool, "argv": tools.idle_argv(tool, opts), "peak_kb": m.get("peak_kb")}
+    argv = tools.idle_argv(tool, opts)
+    m = measure.run_measured(argv, 60, run_dir, os.path.join(run_dir, "log.txt"))
+    record = {"tool": tool, "argv": argv, "peak_kb": m.get("peak_kb")}
     with open(os.path.join(run_dir, "idle.json"), "w") as f:
         json.dump(record, f, indent=1)
     return record

@@ -18,8 +18,8 @@
 // keeps falling up to 1 (it sits where T is sharpest, which no offset along the normal fits).
 //
 // Each vertex's offset is computed from the boundary as it is before any of them moves (so the offsets
-// do not depend on the order; whether the guard takes each move may), capped at max_offset times the vertex's local length scale, and applied with the
-// floor rule of boundary_projection.h (halved where the floors or the guard refuse; T itself is not a
+// do not depend on the order; whether the guard takes each move may), capped at max_offset times the
+// vertex's local length scale, and applied with the floor rule of boundary_projection.h (halved where the floors or the guard refuse; T itself is not a
 // wall here: the faces are meant to cross it).
 #include "core/advance/boundary_projection.h"
 #include "core/advance/move_guard.h"

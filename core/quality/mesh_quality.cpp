@@ -103,8 +103,9 @@ double min_dihedral_of_live(const TetMesh& mesh, const std::vector<int>& live, c
   constexpr double kBoundSj = 0.6;
   constexpr double kDegreesPerRadian = 57.29577951308232;
   const double bound_deg = std::asin(kBoundSj / std::sqrt(2.0)) * kDegreesPerRadian - 1e-3;  // margin for rounding
-  auto min_over = [&](bool low_sj) {
-    std::vector<double> min_dihedral(live.size(), std::numeric_limits<double>::quiet_NaN());
+  // NaN until measured; the second pass, if any, fills the slots the first left.
+  std::vector<double> min_dihedral(live.size(), std::numeric_limits<double>::quiet_NaN());
+  auto measure = [&](bool low_sj) {
     measure_live_tets(mesh, live, [&](size_t k, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
       const bool low = !(sj[k] >= kBoundSj);  // NaN counts as low: measured first
       if (low == low_sj) min_dihedral[k] = tet_min_dihedral_deg(a, b, c, d);
@@ -114,9 +115,8 @@ double min_dihedral_of_live(const TetMesh& mesh, const std::vector<int>& live, c
       if (std::isfinite(v)) least = std::min(least, v);
     return least;
   };
-  const double low = min_over(true);
-  if (low <= bound_deg) return low;
-  const double least = std::min(low, min_over(false));
+  if (const double low = measure(true); low <= bound_deg) return low;
+  const double least = measure(false);  // every tet measured now
   return std::isfinite(least) ? least : 0.0;  // 0 if none is finite, as finite_min_and_mean
 }
 

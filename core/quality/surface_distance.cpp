@@ -59,8 +59,10 @@ std::vector<Vec3> sample_surface(const TriMesh& surface, double area_per_sample)
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   // The exact count first: grown by doubling, the samples of the run's final evaluation were its
   // largest allocation (camile_hand: 12.6 MB of a 34.7 MB heap peak).
+  std::vector<long> per_face(surface.faces.size());
   size_t count = static_cast<size_t>(std::count(used.begin(), used.end(), 1)) + edges.size();
-  for (const auto& f : surface.faces) count += static_cast<size_t>(face_sample_count(face_area(surface, f), area_per_sample));
+  for (size_t i = 0; i < surface.faces.size(); ++i)
+    count += static_cast<size_t>(per_face[i] = face_sample_count(face_area(surface, surface.faces[i]), area_per_sample));
   std::vector<Vec3> out;
   out.reserve(count);
   for (size_t v = 0; v < used.size(); ++v) if (used[v]) out.push_back(surface.vertices[v]);
@@ -68,9 +70,10 @@ std::vector<Vec3> sample_surface(const TriMesh& surface, double area_per_sample)
   // Inside each face: a golden-ratio lattice on the unit square, mapped to the triangle by the
   // area-preserving square-root warp. Deterministic and evenly spread for any count.
   const double golden = 0.6180339887498949;
-  for (const auto& f : surface.faces) {
+  for (size_t fi = 0; fi < surface.faces.size(); ++fi) {
+    const Tri& f = surface.faces[fi];
     const Vec3 &a = surface.vertices[f[0]], &b = surface.vertices[f[1]], &c = surface.vertices[f[2]];
-    const long n = face_sample_count(face_area(surface, f), area_per_sample);
+    const long n = per_face[fi];
     for (long i = 0; i < n; ++i) {
       const double u = (static_cast<double>(i) + 0.5) / static_cast<double>(n);
       const double w = std::fmod((static_cast<double>(i) + 0.5) * golden, 1.0);
