@@ -1,10 +1,12 @@
 #include "core/advance/reach_target.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
 
+#include "core/advance/boundary_edge_splits.h"
 #include "core/advance/worst_tet_relaxation.h"
 #include "core/ops/edge_sizing.h"
 #include "core/ops/edge_split.h"
@@ -50,54 +52,12 @@ std::set<std::pair<int, int>> edges_of_far_faces(const TetMesh& mesh, const Boun
   return edges;
 }
 
-// Every tet the split of ab at p would make (each tet of ab's shell with b, then a, replaced by p)
-// keeps the floors (absolute here: the new tets replace tets that may be better).
-bool split_keeps_floor(const TetMesh& mesh, int a, int b, const Vec3& p, const BoundaryProjection& floors) {
-  for (int t : mesh.edge_shell(a, b))
-    for (int replaced : {b, a})
-      if (!keeps_floor(FloorShape{}, floor_shape(mesh, t, replaced, p, floors), floors)) return false;
-  return true;
-}
-
-// Splits each edge at the point of T closest to its midpoint where the new tets keep the floor and
-// M's boundary stays embedded. The guard's index is not updated between splits, so a split whose new
-// faces come near faces an earlier split of this call changed waits for the next round.
+// Splits each edge at the point of T closest to its midpoint (core/advance/boundary_edge_splits.h).
 long long split_edges_onto_target(TetMesh& mesh, const MoveGuard& guard, const ClosestPointQuery& closest,
                                   const std::set<std::pair<int, int>>& edges, const BoundaryProjection& floor) {
-  const BoundaryIndex& boundary = guard.boundary();
-  std::vector<Box3> changed;
-  const int probe = mesh.add_vertex(Vec3::Zero());  // stands for the new vertex in the checks; no tet uses it
-  long long splits = 0;
-  for (const auto& [a, b] : edges) {
-    std::vector<int> faces;  // the two boundary faces on ab
-    for (const int* f = boundary.umbrella_begin(a); f != boundary.umbrella_end(a); ++f) {
-      const Tri& t = boundary.face(*f);
-      if (t[0] == b || t[1] == b || t[2] == b) faces.push_back(*f);
-    }
-    if (faces.size() != 2) continue;
-    const Vec3 p = closest.closest(0.5 * (mesh.positions[a] + mesh.positions[b])).point;
-    if (!split_keeps_floor(mesh, a, b, p, floor)) continue;
-    mesh.positions[probe] = p;
-    std::vector<Tri> added;
-    Box3 box;
-    for (int f : faces) {
-      const Tri& t = boundary.face(f);
-      for (int k = 0; k < 3; ++k)
-        if (t[k] == a || t[k] == b) {
-          Tri half = t;
-          half[k] = probe;  // the half that keeps the other end of ab
-          added.push_back(half);
-        }
-      for (int u : t) box.extend(mesh.positions[u]);
-    }
-    box.extend(p);
-    if (std::any_of(changed.begin(), changed.end(), [&](const Box3& c) { return c.overlaps(box); })) continue;
-    if (!guard.replacement_keeps_boundary_embedded(faces, added)) continue;
-    if (!split_edge(mesh, a, b, p).applied) continue;
-    changed.push_back(box);
-    ++splits;
-  }
-  return splits;
+  return split_boundary_edges(mesh, guard, edges, floor, [&](int a, int b) {
+    return std::optional<Vec3>(closest.closest(0.5 * (mesh.positions[a] + mesh.positions[b])).point);
+  });
 }
 
 // A smoother pass under the pull's rule: no tet may fall under the floors, or under its own shape
