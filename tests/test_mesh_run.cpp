@@ -106,6 +106,34 @@ TEST_CASE("the final rounds stop after the first round that leaves the quality s
   CHECK(without["final_round_quality"].empty());
 }
 
+TEST_CASE("on chamfer the crease fit puts M's boundary onto T's creases and corners, and the distance to T falls", "[mesh]") {
+  test::TempDir dir;
+  auto run = [&](const std::string& name, double crease_angle) {
+    const std::string out = dir.file(name + ".mesh");
+    const int code = test::run_advol("mesh '" + test::mesh_path("chamfer.obj") + "' -o '" + out + "' --config '" +
+                                     test::source_path("configs/default.json") +
+                                     "' --set target_edge_length=0.05 --set advance.crease_angle=" + std::to_string(crease_angle) +
+                                     " --set limits.timeout_seconds=300 --quiet",
+                                     dir.file(name + ".log"));
+    REQUIRE(code == 0);
+    check_output_mesh(out);
+    return read_json(dir.file(name + ".summary.json"));
+  };
+  const auto off = run("off", 0), on = run("on", 60);
+  const auto& fit = on["crease_fit"];
+  CHECK(fit["corners"]["accepted"].get<long long>() + fit["corners"]["bisected"].get<long long>() > 0);
+  CHECK(fit["creases"]["accepted"].get<long long>() > 0);
+  CHECK(off["crease_fit"]["creases"]["accepted"].get<long long>() == 0);
+  // Measured at l = 5%: Hausdorff 3.6 -> 2.0% of the diagonal, T -> M mean 0.19 -> 0.05%.
+  const auto& d_off = off["distance_percent_of_diagonal"];
+  const auto& d_on = on["distance_percent_of_diagonal"];
+  CHECK(d_on["hausdorff"].get<double>() < 0.8 * d_off["hausdorff"].get<double>());
+  CHECK(d_on["target_to_mesh_mean"].get<double>() < 0.5 * d_off["target_to_mesh_mean"].get<double>());
+  // Bought with quality only down to the floors.
+  CHECK(on["scaled_jacobian"]["min"].get<double>() >= 0.2);
+  CHECK(on["min_dihedral_deg"].get<double>() >= 15.0);
+}
+
 TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid mesh", "[mesh]") {
   // The bundled blob at l = 10%: a few front vertices stop short of T (blocked for good; see README).
   // Either the run converges, or it must report the stall honestly rather than claim convergence.

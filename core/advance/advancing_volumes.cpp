@@ -383,6 +383,25 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     }
     record_stage(result, stage_clock, "edge removal");
   }
+  if (o.crease_angle_deg > 0 && o.project_at_end) {
+    const SurfaceFeatures features = find_surface_features(in.target, o.crease_angle_deg);
+    if (!features.empty()) {
+      guard.rebuild();
+      CreaseFitOptions fit;
+      fit.floors = frozen;
+      // Fidelity is bought with quality only down to the worst tet of the mesh as it is: this runs
+      // after the steps that lift the worst tets (measured before them, at l = 2%, the floors of the
+      // tets the peel then removed let the moves take armadillo's min SJ 0.267 -> 0.200).
+      const MeshQualityBrief before = mesh_quality_brief(mesh);
+      fit.floors.min_scaled_jacobian = std::max(fit.floors.min_scaled_jacobian, before.min_sj);
+      fit.floors.min_dihedral_deg = std::max(fit.floors.min_dihedral_deg, before.min_dihedral_deg);
+      fit.edge_length = o.target_edge_length;
+      fit.crease_reach = o.crease_reach;
+      fit.corner_reach = o.corner_reach;
+      result.crease_fit = fit_creases(mesh, guard, in.target, in.queries.closest, features, CreaseQuery(in.target, features), fit);
+    }
+    record_stage(result, stage_clock, "creases");
+  }
   // Last, because the steps above put vertices back onto T: the faces, chords of T until now, are
   // moved to straddle it (boundary_fit.h). The verdict below still counts every vertex as on T: none
   // moves farther than d, and its reach is 3 d.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/advance/boundary_needles.h"
+#include "core/advance/crease_fit.h"
 #include "core/advance/boundary_projection.h"
 #include "core/advance/final_peel.h"
 #include "core/advance/fronts.h"
@@ -81,6 +82,11 @@ struct AdvanceOptions {
   // In each final round, boundary triangles with an angle below this many degrees lose their shortest
   // edge (core/advance/boundary_needles.h). 0 = off (thesis).
   double needle_collapse_angle_deg = 0;
+  // After the final edge removal: M's boundary goes onto T's creases (edges whose faces' normals
+  // differ by more than this many degrees) and corners, under the pull's floors and the mesh's
+  // worst tet (core/advance/crease_fit.h). 0 = off (thesis).
+  double crease_angle_deg = 0;
+  double crease_reach = 1.0, corner_reach = 1.0;  // x l
   // After the last refinement, boundary vertices farther than the projection reach from T (frozen
   // short of it) are pulled onto T while every tet of their star keeps this scaled Jacobian and
   // dihedral angle, or no worse than it was (core/advance/boundary_projection.h). 0 = off (thesis).
@@ -186,6 +192,7 @@ struct AdvanceResult {
   int iterations = 0;
   MoveStats projection_moves;
   NeedleCollapseStats needle_collapses;  // summed over the final rounds
+  CreaseFitStats crease_fit;
   int final_rounds = 0;                  // final rounds run (final_quality_passes, or fewer: final_rounds_min_gain)
   // With final_rounds_min_gain: the quality before the first final round, then after each (else empty).
   std::vector<RoundQuality> final_round_quality;

@@ -70,6 +70,9 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.final_quality_passes = adv.integer("final_quality_passes", c.final_quality_passes, 0, 100);
   c.final_rounds_min_gain = adv.number("final_rounds_min_gain", c.final_rounds_min_gain, 0.0, 1.0);
   c.needle_collapse_angle = adv.number("needle_collapse_angle", c.needle_collapse_angle, 0.0, 60.0);
+  c.crease_angle = adv.number("crease_angle", c.crease_angle, 0.0, 180.0);
+  c.crease_reach = adv.number("crease_reach", c.crease_reach, 0.0, 2.0);
+  c.corner_reach = adv.number("corner_reach", c.corner_reach, 0.0, 2.0);
   c.frozen_pull_min_sj = adv.number("frozen_pull_min_sj", c.frozen_pull_min_sj, 0.0, 1.0);
   c.frozen_pull_min_dihedral = adv.number("frozen_pull_min_dihedral", c.frozen_pull_min_dihedral, 0.0, 70.0);
   c.split_far_faces = adv.boolean("split_far_faces", c.split_far_faces);
@@ -161,6 +164,7 @@ nlohmann::json MeshConfig::resolved() const {
                    {"final_quality_passes", final_quality_passes},
                    {"final_rounds_min_gain", final_rounds_min_gain},
                    {"needle_collapse_angle", needle_collapse_angle},
+                   {"crease_angle", crease_angle}, {"crease_reach", crease_reach}, {"corner_reach", corner_reach},
                    {"frozen_pull_min_sj", frozen_pull_min_sj},
                    {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces},
                    {"projection_min_sj", projection_min_sj},

@@ -38,6 +38,8 @@ struct MeshConfig {
   int final_quality_passes = 0;
   double final_rounds_min_gain = 0;  // stop the final rounds after one that changes mean SJ less; 0: all rounds
   double needle_collapse_angle = 0;  // degrees; 0: off (thesis)
+  double crease_angle = 0;           // degrees; 0: off (thesis)
+  double crease_reach = 1.0, corner_reach = 1.0;  // x l
   double frozen_pull_min_sj = 0;        // pull vertices frozen short of T onto it, stars kept at this SJ; 0: off (thesis)
   double frozen_pull_min_dihedral = 0;  // ... and at this dihedral angle, degrees
   bool split_far_faces = false;         // with the pull: split faces whose middle stays away from T

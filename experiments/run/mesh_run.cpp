@@ -126,6 +126,9 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.final_quality_passes = config.final_quality_passes;
   o.final_rounds_min_gain = config.final_rounds_min_gain;
   o.needle_collapse_angle_deg = config.needle_collapse_angle;
+  o.crease_angle_deg = config.crease_angle;
+  o.crease_reach = config.crease_reach;
+  o.corner_reach = config.corner_reach;
   o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
   o.split_far_faces = config.split_far_faces;
@@ -353,6 +356,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                                {"refused_intersection", result.straggler_collapses.refused_intersection}}},
       {"frozen_pulls", move_stats_json(result.frozen_pulls)},
       {"boundary_fit", move_stats_json(result.boundary_fit)},
+      {"crease_fit", {{"corners", move_stats_json(result.crease_fit.corners)}, {"creases", move_stats_json(result.crease_fit.creases)}, {"splits", result.crease_fit.splits}}},
       {"attempts", attempts},
       {"kept_attempt", kept},
       {"thin_volume_fraction", thin_fraction},
