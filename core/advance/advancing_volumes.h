@@ -6,8 +6,8 @@
 #include <string>
 
 #include "core/advance/boundary_needles.h"
-#include "core/advance/crease_fit.h"
 #include "core/advance/boundary_projection.h"
+#include "core/advance/crease_fit.h"
 #include "core/advance/final_peel.h"
 #include "core/advance/fronts.h"
 #include "core/advance/boundary_fit.h"
