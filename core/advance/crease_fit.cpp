@@ -74,8 +74,10 @@ long long split_chords_across_creases(TetMesh& mesh, const MoveGuard& guard, con
   return split_boundary_edges(mesh, guard, edges, o.floors, [&](int a, int b) -> std::optional<Vec3> {
     const Vec3 middle = 0.5 * (mesh.positions[a] + mesh.positions[b]);
     const double s = 0.5 * (local.at_vertex(a) + local.at_vertex(b));
+    // The crease test first: it prunes by distance, where T's closest point is a full search, and
+    // most of the boundary is far from any crease.
     Vec3 q;
-    if (!(closest.closest(middle).distance > o.split_distance * s) || !creases.nearest(middle, o.crease_reach * s, &q))
+    if (!creases.nearest(middle, o.crease_reach * s, &q) || !(closest.closest(middle).distance > o.split_distance * s))
       return std::nullopt;
     return q;
   });
