@@ -421,6 +421,12 @@ TEST_CASE("malformed configs: exit 2 and one line naming the config or the key, 
   refused_file("unknown_smoother.json", R"({"smoother": {"name": 3}})", "smoother", "");
   refused_file("toward_without_freeze.json", R"({"advance": {"toward_target_after_stalled": 2}})",
                "advance.toward_target_after_stalled", "must be below advance.freeze_after_stalled_iterations (0)");
+  refused_file("snap_without_freeze.json",
+               R"({"advance": {"reflex_snap_after_stalled": 2, "freeze_after_stalled_iterations": 0, "crease_angle": 60}})",
+               "advance.reflex_snap_after_stalled", "must be below advance.freeze_after_stalled_iterations (0)");
+  refused_file("snap_without_creases.json",
+               R"({"advance": {"reflex_snap_after_stalled": 2, "freeze_after_stalled_iterations": 5, "crease_angle": 0}})",
+               "advance.reflex_snap_after_stalled", "needs advance.crease_angle above 0");
   refused_file("retry_not_array.json", R"({"retry_on_stall": {"advance": {}}})", "retry_on_stall", "expected a JSON array");
   refused_file("retry_not_object.json", R"({"retry_on_stall": [3]})", "retry_on_stall[0]", "expected a JSON object");
   refused_file("retry_of_setup.json", R"({"retry_on_stall": [{}, {"target_edge_length": 0.01}]})",

@@ -106,14 +106,14 @@ TEST_CASE("the final rounds stop after the first round that leaves the quality s
   CHECK(without["final_round_quality"].empty());
 }
 
-TEST_CASE("on chamfer the crease fit puts M's boundary onto T's creases and corners, and the distance to T falls", "[mesh]") {
+TEST_CASE("on chamfer the crease fit puts M's boundary onto T's creases and corners, and the distance to T falls, and the opt-in snap puts held vertices on its reflex creases", "[mesh]") {
   test::TempDir dir;
-  auto run = [&](const std::string& name, double crease_angle) {
+  auto run = [&](const std::string& name, double crease_angle, const std::string& more = "") {
     const std::string out = dir.file(name + ".mesh");
     const int code = test::run_advol("mesh '" + test::mesh_path("chamfer.obj") + "' -o '" + out + "' --config '" +
                                      test::source_path("configs/default.json") +
                                      "' --set target_edge_length=0.05 --set advance.crease_angle=" + std::to_string(crease_angle) +
-                                     " --set limits.timeout_seconds=300 --quiet",
+                                     " --set limits.timeout_seconds=300 --quiet " + more,
                                      dir.file(name + ".log"));
     REQUIRE(code == 0);
     check_output_mesh(out);
@@ -132,6 +132,16 @@ TEST_CASE("on chamfer the crease fit puts M's boundary onto T's creases and corn
   // Bought with quality only down to the floors.
   CHECK(on["scaled_jacobian"]["min"].get<double>() >= 0.2);
   CHECK(on["min_dihedral_deg"].get<double>() >= 15.0);
+
+  // The advance's snap onto reflex creases is off by default; on, chamfer's three reflex lines (34 l
+  // each at l = 2%) take the vertices T holds back there (measured: 41 snaps, converged).
+  for (const auto* summary : {&off, &on})
+    CHECK((*summary)["reflex_snaps"]["accepted"].get<long long>() + (*summary)["reflex_snaps"]["bisected"].get<long long>() == 0);
+  const auto snapped = run("snap", 60, "--set advance.reflex_snap_after_stalled=2");
+  CHECK(snapped["reflex_snaps"]["accepted"].get<long long>() + snapped["reflex_snaps"]["bisected"].get<long long>() > 0);
+  CHECK(snapped["converged"].get<bool>());
+  CHECK(snapped["scaled_jacobian"]["min"].get<double>() >= 0.2);
+  CHECK(snapped["min_dihedral_deg"].get<double>() >= 15.0);
 }
 
 TEST_CASE("a run whose front stalls away from T says so and exits 3 with a valid mesh", "[mesh]") {

@@ -1,7 +1,10 @@
 // Sharp features of T (core/mesh/surface_features.h): which edges are creases, which vertices corners,
 // and the nearest crease point.
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 
+#include "core/advance/fronts.h"
 #include "core/io/surface_reader.h"
 #include "core/mesh/surface_features.h"
 #include "test_support.h"
@@ -18,6 +21,25 @@ TriMesh unit_cube() {
   for (const auto& q : quads) {
     t.faces.push_back({q[0], q[1], q[2]});
     t.faces.push_back({q[0], q[2], q[3]});
+  }
+  return t;
+}
+
+// The L-shaped prism [0,1]x[0,0.5]x[0,1] + [0,0.5]x[0,1]x[0,1], outward: one reflex crease, the
+// vertical edge at (0.5, 0.5) (vertices 3 and 9), where T folds into its inside.
+TriMesh l_prism() {
+  const double outline[6][2] = {{0, 0}, {1, 0}, {1, 0.5}, {0.5, 0.5}, {0.5, 1}, {0, 1}};  // counter-clockwise
+  TriMesh t;
+  for (int z = 0; z < 2; ++z)
+    for (const auto& q : outline) t.vertices.push_back(Vec3(q[0], q[1], z));
+  for (int i = 0; i < 6; ++i) {
+    const int j = (i + 1) % 6;
+    t.faces.push_back({i, j, j + 6});
+    t.faces.push_back({i, j + 6, i + 6});
+  }
+  for (int i = 2; i < 6; ++i) {  // a fan from vertex 0, valid for this outline
+    t.faces.push_back({0, i, i - 1});          // bottom, facing -z
+    t.faces.push_back({6, 6 + i - 1, 6 + i});  // top, facing +z
   }
   return t;
 }
@@ -64,4 +86,46 @@ TEST_CASE("the crease query answers the nearest point of the nearest crease with
   const CreaseQuery none(cube, find_surface_features(cube, 100));
   CHECK(none.empty());
   CHECK_FALSE(none.nearest(Vec3(0, 0, 0), 10, &q));
+}
+
+TEST_CASE("of an L-shaped prism's eighteen creases only the inner vertical edge is reflex, with its inward offset", "[features]") {
+  const TriMesh l = l_prism();
+  REQUIRE(l.signed_volume() == Approx(0.75));  // outward
+  const SurfaceFeatures sharp = find_surface_features(l, 60);
+  REQUIRE(sharp.creases.size() == 18);  // 6 vertical edges, 12 around the caps; the fan's diagonals are flat
+  REQUIRE(sharp.reflex.size() == 18);
+  REQUIRE(sharp.inward.size() == 18);
+  int reflex = 0;
+  for (size_t i = 0; i < sharp.creases.size(); ++i) {
+    if (!sharp.reflex[i]) continue;
+    ++reflex;
+    CHECK(sharp.creases[i] == std::array<int, 2>{3, 9});
+    // The faces' outward normals are +x and +y: depth h below both is h (-1, -1, 0).
+    CHECK((sharp.inward[i] - Vec3(-1, -1, 0)).norm() < 1e-12);
+  }
+  CHECK(reflex == 1);
+  // A cube has no reflex crease.
+  const SurfaceFeatures cube = find_surface_features(unit_cube(), 60);
+  CHECK(std::count(cube.reflex.begin(), cube.reflex.end(), 1) == 0);
+}
+
+TEST_CASE("a front vertex near a reflex crease goes to the crease's inward offset, near a convex one nowhere", "[features]") {
+  const TriMesh l = l_prism();
+  const SurfaceFeatures sharp = find_surface_features(l, 60);
+  const std::vector<char> reflex_lines = long_reflex_lines(l, sharp, 1.0);  // the edge is 1 long
+  CHECK(std::count(reflex_lines.begin(), reflex_lines.end(), 1) == 1);
+  const std::vector<char> longer = long_reflex_lines(l, sharp, 1.01);
+  CHECK(std::count(longer.begin(), longer.end(), 1) == 0);
+  const CreaseQuery reflex(l, sharp, &reflex_lines);
+  const CreaseQuery all(l, sharp);
+  // 0.11 from the reflex edge: its nearest point (0.5, 0.5, 0.5), then 0.05 below both faces.
+  const std::optional<Vec3> to = reflex_crease_destination(Vec3(0.45, 0.6, 0.5), sharp, reflex, 0.2, 0.05);
+  REQUIRE(to);
+  CHECK((*to - Vec3(0.45, 0.45, 0.5)).norm() < 1e-12);
+  CHECK_FALSE(reflex_crease_destination(Vec3(0.45, 0.6, 0.5), sharp, reflex, 0.1, 0.05));  // out of reach
+  // 0.07 from a convex edge (x = 1, y = 0) and 0.64 from the reflex one: no destination, though the
+  // query over every crease finds the convex one.
+  Vec3 q;
+  CHECK(all.nearest(Vec3(0.95, 0.05, 0.5), 0.2, &q));
+  CHECK_FALSE(reflex_crease_destination(Vec3(0.95, 0.05, 0.5), sharp, reflex, 0.2, 0.05));
 }

@@ -18,6 +18,12 @@ using Clock = std::chrono::steady_clock;
 
 // Per vertex: iterations in a row without progress (the freeze rule below; advance_direction reads it).
 constexpr const char* kStalledIterations = "stalled_iterations";
+// Per vertex: 1 if T refused its last advance (advance_fronts; the reflex crease snap reads it).
+constexpr const char* kHeldByTarget = "held_by_target";
+// Per vertex: 1 once it has been snapped onto a reflex crease (each vertex is, at most once: the
+// snap point may lie just over d from T where a third face is near, and a vertex snapped back there
+// every time the smoothing drew it off, a little nearer T each time, would never freeze).
+constexpr const char* kReflexSnapped = "reflex_snapped";
 // A converged mesh fills at least this fraction of T's volume (see the verdict at the end).
 constexpr double kMinFillFraction = 0.5;
 
@@ -31,14 +37,24 @@ double mean_boundary_edge(const TetMesh& mesh, const BoundaryIndex& boundary, in
   return ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
 }
 
-// Moves every vertex of every front one after another along its normal (thesis 3.3), or toward T
-// where it has stalled (advance_direction).
+// T's reflex creases, for the advance's snap (AdvanceOptions::reflex_snap_after_stalled_iterations).
+struct ReflexCreases {
+  const SurfaceFeatures& features;
+  const CreaseQuery& query;
+};
+
+// Moves every vertex of every front one after another along its normal (thesis 3.3), toward T where
+// it has stalled (advance_direction), or onto a reflex crease's inward offset where T has held it
+// back next to one (reflex_crease_destination; those moves are also summed in `snap_stats`).
 MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std::vector<int>>& fronts,
                          const std::vector<VertexActivity>& activity, const ClosestPointQuery& closest,
-                         const AdvanceOptions& o) {
+                         const ReflexCreases& reflex, const AdvanceOptions& o, MoveStats& snap_stats) {
   MoveStats stats;
   const EdgeSizing local(1.0, mesh);  // where the local target length is shorter, so is the longest step
   const std::vector<double>* stalled = mesh.vertex_attributes.find(kStalledIterations);
+  const bool snaps = o.reflex_snap_after_stalled_iterations > 0 && !reflex.query.empty();
+  std::vector<double>* held_by_target = snaps ? &mesh.vertex_attributes.get_or_add(kHeldByTarget) : nullptr;
+  std::vector<double>* snapped = snaps ? &mesh.vertex_attributes.get_or_add(kReflexSnapped) : nullptr;
   BoundaryProjection floors;
   floors.min_scaled_jacobian = o.advance_min_scaled_jacobian;
   floors.max_halvings = o.guard.max_bisections;
@@ -46,10 +62,21 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
     // Directions and steps are taken from the front as it stands before any of its vertices moves:
     // normals recomputed after each neighbour's move would feed back and wrinkle the front.
     std::vector<Vec3> destination(front.size());
+    std::vector<char> snap(front.size(), 0);
     for (size_t k = 0; k < front.size(); ++k) {
       const int v = front[k];
-      const Vec3 n = advance_direction(mesh, guard.boundary(), closest, v, stalled ? (*stalled)[v] : 0.0,
-                                       o.toward_target_after_stalled_iterations);
+      const double stalls = stalled ? (*stalled)[v] : 0.0;
+      if (snaps && stalls >= o.reflex_snap_after_stalled_iterations && (*held_by_target)[v] != 0 && (*snapped)[v] == 0) {
+        const double scale = local.at_vertex(v);
+        if (const std::optional<Vec3> to = reflex_crease_destination(mesh.positions[v], reflex.features, reflex.query,
+                                                                     o.reflex_snap_reach * o.target_edge_length * scale,
+                                                                     o.inactive_threshold * scale)) {
+          destination[k] = *to;
+          snap[k] = 1;
+          continue;
+        }
+      }
+      const Vec3 n = advance_direction(mesh, guard.boundary(), closest, v, stalls, o.toward_target_after_stalled_iterations);
       double step = o.speed_factor * activity[v].distance;
       if (o.max_step > 0) step = std::min(step, o.max_step * local.at_vertex(v));
       if (o.max_step_local > 0) step = std::min(step, o.max_step_local * mean_boundary_edge(mesh, guard.boundary(), v));
@@ -59,11 +86,16 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
       const int v = front[k];
       if (destination[k] == mesh.positions[v]) { ++stats.undone; continue; }
       const long long crossings_before = guard.refusals().target_crossing;
-      const MoveOutcome outcome = move_keeping_floor(mesh, guard, v, destination[k], floors, TargetCheck::kNoCrossing, stats);
+      MoveStats move;
+      const MoveOutcome outcome = move_keeping_floor(mesh, guard, v, destination[k], floors, TargetCheck::kNoCrossing, move);
+      stats += move;
+      if (snap[k]) snap_stats += move;
+      const bool held = outcome != MoveOutcome::kAccepted && guard.refusals().target_crossing > crossings_before;
+      if (held_by_target) (*held_by_target)[v] = held;
+      if (snap[k]) (*snapped)[v] = 1;
       // Held back by T itself (a crease or a narrow passage of T over the umbrella): the front needs
       // smaller faces here to follow T, so halve the local size, down to 2^-levels of l.
-      if (o.blocked_refinement_levels > 0 && outcome != MoveOutcome::kAccepted &&
-          guard.refusals().target_crossing > crossings_before) {
+      if (o.blocked_refinement_levels > 0 && held) {
         std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
         scale[v] = std::max(std::ldexp(1.0, -o.blocked_refinement_levels), 0.5 * scale[v]);
       }
@@ -117,6 +149,13 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   MoveGuard guard(mesh, in.target, in.target_tree, o.target_edge_length, o.guard);
   ActivityOptions activity_options{loop.inactive_threshold, loop.field_tolerance};
   in.smoother.attach_target(&in.queries.closest);
+  // T's sharp features, for the snap onto reflex creases (in the loop) and the crease fit (at the end).
+  const SurfaceFeatures features =
+      o.crease_angle_deg > 0 ? find_surface_features(in.target, o.crease_angle_deg) : SurfaceFeatures{};
+  const std::vector<char> reflex_lines =
+      long_reflex_lines(in.target, features, o.reflex_snap_min_line * o.target_edge_length);
+  const CreaseQuery reflex_query(in.target, features, &reflex_lines);
+  const ReflexCreases reflex{features, reflex_query};
 
   auto smooth = [&](int passes, MoveStats& stats) {
     for (int k = 0; k < passes; ++k) stats += in.smoother.smooth(mesh, guard);
@@ -145,6 +184,8 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     // recreates both at 0).
     mesh.vertex_attributes.erase(kStalledIterations);
     mesh.vertex_attributes.erase("best_distance");
+    mesh.vertex_attributes.erase(kHeldByTarget);
+    mesh.vertex_attributes.erase(kReflexSnapped);  // a snap at k d is not one at d
     switch_seconds = since(t0);
   };
 
@@ -218,7 +259,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       break;
     }
     const MoveGuard::Refusals refused_before = guard.refusals();
-    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, in.queries.closest, loop);
+    rep.advance_moves = advance_fronts(mesh, guard, fronts, activity, in.queries.closest, reflex, loop, result.reflex_snaps);
     rep.advance_refusals = guard.refusals() - refused_before;
     rep.seconds.advance = since(t);
 
@@ -384,7 +425,6 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     record_stage(result, stage_clock, "edge removal");
   }
   if (o.crease_angle_deg > 0 && o.project_at_end) {
-    const SurfaceFeatures features = find_surface_features(in.target, o.crease_angle_deg);
     if (!features.empty()) {
       guard.rebuild();
       CreaseFitOptions fit;

@@ -52,6 +52,15 @@ struct AdvanceOptions {
   // normals 60-120 degrees off the direction to T; umbrellas of 3-11 faces). Moving every
   // vertex that way wrinkles the fronts (tried and dropped, README). 0 = never (thesis).
   int toward_target_after_stalled_iterations = 0;
+  // A front vertex that made no progress this many iterations in a row and lies within
+  // reflex_snap_reach l of a reflex crease of T (T folds into its inside; edges sharper than
+  // crease_angle_deg) moves to the crease point nearest it, offset inward to depth d below both faces.
+  // Why: a chord of M's boundary from one face of a reflex crease to the other passes outside T, so
+  // the guard holds back every vertex whose umbrella spans the crease until M has vertices on it
+  // (fandisk: its fronts stall there). 0 = never.
+  int reflex_snap_after_stalled_iterations = 0;
+  double reflex_snap_reach = 1.0;     // x l
+  double reflex_snap_min_line = 4.0;  // x l: only reflex creases on lines this long (long_reflex_lines)
   // Hysteresis: a vertex that was inactive stays inactive until its distance to T exceeds
   // reactivation_factor * d. Smoothing slides inactive vertices along M's boundary, a chordal
   // surface slightly inside T; without hysteresis that drift re-activates them over and over and
@@ -193,6 +202,7 @@ struct AdvanceResult {
   MoveStats projection_moves;
   NeedleCollapseStats needle_collapses;  // summed over the final rounds
   CreaseFitStats crease_fit;
+  MoveStats reflex_snaps;  // the advance's moves onto reflex creases, over the loop
   int final_rounds = 0;                  // final rounds run (final_quality_passes, or fewer: final_rounds_min_gain)
   // With final_rounds_min_gain: the quality before the first final round, then after each (else empty).
   std::vector<RoundQuality> final_round_quality;

@@ -26,6 +26,14 @@ Vec3 advance_direction(const TetMesh& mesh, const BoundaryIndex& boundary, const
   return boundary_vertex_normal(mesh, boundary, v);
 }
 
+std::optional<Vec3> reflex_crease_destination(const Vec3& p, const SurfaceFeatures& features, const CreaseQuery& reflex,
+                                              double reach, double depth) {
+  Vec3 c;
+  int crease = -1;
+  if (!reflex.nearest(p, reach, &c, &crease)) return std::nullopt;
+  return c + depth * features.inward[crease];
+}
+
 std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
                                               const TargetQueries& target, const ActivityOptions& options) {
   std::vector<VertexActivity> activity(mesh.num_vertices());

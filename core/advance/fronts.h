@@ -1,9 +1,11 @@
 #pragma once
 // Which boundary vertices of M still move (active), how far they may go, and the fronts they form.
+#include <optional>
 #include <vector>
 
 #include "core/advance/boundary_index.h"
 #include "core/interfaces/target_queries.h"
+#include "core/mesh/surface_features.h"
 #include "core/mesh/tet_mesh.h"
 
 namespace advol {
@@ -32,6 +34,14 @@ Vec3 boundary_vertex_normal(const TetMesh& mesh, const BoundaryIndex& boundary, 
 // for `toward_target_after` iterations (0: never), toward its closest point of T (unit either way).
 Vec3 advance_direction(const TetMesh& mesh, const BoundaryIndex& boundary, const ClosestPointQuery& closest, int v,
                        double stalled_iterations, int toward_target_after);
+
+// Where a front vertex at p that T holds back goes when a reflex crease of T is within reach: the
+// nearest crease point, offset inward to `depth` below both of its faces (SurfaceFeatures::inward).
+// A chord of M's boundary from one face of a reflex crease to the other passes outside T, so until
+// M has vertices along the crease the guard refuses every move of a vertex whose umbrella spans it.
+// nullopt where no reflex crease is that near.
+std::optional<Vec3> reflex_crease_destination(const Vec3& p, const SurfaceFeatures& features, const CreaseQuery& reflex,
+                                              double reach, double depth);
 
 // Activity of every vertex (inactive for interior ones), by the thesis rule: active while D(v) > d,
 // else confirmed inactive only if the ray along the normal reaches T within d.

@@ -27,6 +27,14 @@ nlohmann::json strategy_spec(JsonOptions& in, const std::string& family, const n
   return spec;
 }
 
+// Options that act on vertices stalled for `stalls` iterations count with the freeze rule's
+// counter, and a vertex frozen first is never acted on: each must be below the freeze count.
+void require_below_freeze(int stalls, int freeze_after, const std::string& key) {
+  if (stalls > 0 && (freeze_after == 0 || stalls >= freeze_after))
+    throw InputError(key + ": must be below advance.freeze_after_stalled_iterations (" + std::to_string(freeze_after) +
+                     "), which counts the stalls; 0 turns it off");
+}
+
 }  // namespace
 
 MeshConfig parse_mesh_config(const nlohmann::json& json) {
@@ -55,11 +63,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
       adv.number("coarse_subdivision_max_thin_fraction", c.coarse_subdivision_max_thin_fraction, 0.0, 1.0);
   c.freeze_after_stalled_iterations = adv.integer("freeze_after_stalled_iterations", c.freeze_after_stalled_iterations, 0, 100000);
   c.toward_target_after_stalled = adv.integer("toward_target_after_stalled", c.toward_target_after_stalled, 0, 100000);
-  // Stalls are counted by the freeze rule, and a vertex frozen first never turns toward T.
-  if (c.toward_target_after_stalled > 0 &&
-      (c.freeze_after_stalled_iterations == 0 || c.toward_target_after_stalled >= c.freeze_after_stalled_iterations))
-    throw InputError("advance.toward_target_after_stalled: must be below advance.freeze_after_stalled_iterations (" +
-                     std::to_string(c.freeze_after_stalled_iterations) + "), which counts the stalls; 0 turns it off");
+  require_below_freeze(c.toward_target_after_stalled, c.freeze_after_stalled_iterations, "advance.toward_target_after_stalled");
   c.reactivation_factor = adv.number("reactivation_factor", c.reactivation_factor, 1.0, 100.0);
   c.blocked_refinement_levels = adv.integer("blocked_refinement_levels", c.blocked_refinement_levels, 0, 10);
   c.max_bisections = adv.integer("max_bisections", c.max_bisections, 0, 30);
@@ -73,6 +77,12 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.crease_angle = adv.number("crease_angle", c.crease_angle, 0.0, 180.0);
   c.crease_reach = adv.number("crease_reach", c.crease_reach, 0.0, 2.0);
   c.corner_reach = adv.number("corner_reach", c.corner_reach, 0.0, 2.0);
+  c.reflex_snap_after_stalled = adv.integer("reflex_snap_after_stalled", c.reflex_snap_after_stalled, 0, 1000);
+  c.reflex_snap_reach = adv.number("reflex_snap_reach", c.reflex_snap_reach, 0.0, 2.0);
+  c.reflex_snap_min_line = adv.number("reflex_snap_min_line", c.reflex_snap_min_line, 0.0, 1e6);
+  require_below_freeze(c.reflex_snap_after_stalled, c.freeze_after_stalled_iterations, "advance.reflex_snap_after_stalled");
+  if (c.reflex_snap_after_stalled > 0 && !(c.crease_angle > 0))
+    throw InputError("advance.reflex_snap_after_stalled: needs advance.crease_angle above 0 (the creases it snaps to)");
   c.frozen_pull_min_sj = adv.number("frozen_pull_min_sj", c.frozen_pull_min_sj, 0.0, 1.0);
   c.frozen_pull_min_dihedral = adv.number("frozen_pull_min_dihedral", c.frozen_pull_min_dihedral, 0.0, 70.0);
   c.split_far_faces = adv.boolean("split_far_faces", c.split_far_faces);
@@ -165,6 +175,8 @@ nlohmann::json MeshConfig::resolved() const {
                    {"final_rounds_min_gain", final_rounds_min_gain},
                    {"needle_collapse_angle", needle_collapse_angle},
                    {"crease_angle", crease_angle}, {"crease_reach", crease_reach}, {"corner_reach", corner_reach},
+                   {"reflex_snap_after_stalled", reflex_snap_after_stalled}, {"reflex_snap_reach", reflex_snap_reach},
+                   {"reflex_snap_min_line", reflex_snap_min_line},
                    {"frozen_pull_min_sj", frozen_pull_min_sj},
                    {"frozen_pull_min_dihedral", frozen_pull_min_dihedral}, {"split_far_faces", split_far_faces},
                    {"projection_min_sj", projection_min_sj},

@@ -40,6 +40,9 @@ struct MeshConfig {
   double needle_collapse_angle = 0;  // degrees; 0: off (thesis)
   double crease_angle = 0;           // degrees; 0: off (thesis)
   double crease_reach = 1.0, corner_reach = 1.0;  // x l
+  int reflex_snap_after_stalled = 0;  // 0: off
+  double reflex_snap_reach = 1.0;     // x l
+  double reflex_snap_min_line = 4.0;  // x l
   double frozen_pull_min_sj = 0;        // pull vertices frozen short of T onto it, stars kept at this SJ; 0: off (thesis)
   double frozen_pull_min_dihedral = 0;  // ... and at this dihedral angle, degrees
   bool split_far_faces = false;         // with the pull: split faces whose middle stays away from T

@@ -128,6 +128,9 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.needle_collapse_angle_deg = config.needle_collapse_angle;
   o.crease_angle_deg = config.crease_angle;
   o.crease_reach = config.crease_reach;
+  o.reflex_snap_after_stalled_iterations = config.reflex_snap_after_stalled;
+  o.reflex_snap_reach = config.reflex_snap_reach;
+  o.reflex_snap_min_line = config.reflex_snap_min_line;
   o.corner_reach = config.corner_reach;
   o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
@@ -356,6 +359,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                                {"refused_intersection", result.straggler_collapses.refused_intersection}}},
       {"frozen_pulls", move_stats_json(result.frozen_pulls)},
       {"boundary_fit", move_stats_json(result.boundary_fit)},
+      {"reflex_snaps", move_stats_json(result.reflex_snaps)},
       {"crease_fit", {{"corners", move_stats_json(result.crease_fit.corners)}, {"creases", move_stats_json(result.crease_fit.creases)}, {"splits", result.crease_fit.splits}}},
       {"attempts", attempts},
       {"kept_attempt", kept},
