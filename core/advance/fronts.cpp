@@ -28,10 +28,16 @@ Vec3 advance_direction(const TetMesh& mesh, const BoundaryIndex& boundary, const
 
 std::optional<Vec3> reflex_crease_destination(const Vec3& p, const SurfaceFeatures& features, const CreaseQuery& reflex,
                                               double reach, double depth) {
+  // |inward| = 1 / cos(half the angle between the faces' normals): sqrt 2 at a 90-degree crease, 4
+  // where the empty wedge between the faces is 29 degrees wide. Narrower, and the point at depth d
+  // below both faces lies more than 4 d beyond the crease, too far to be where M should turn: no snap.
+  constexpr double kMaxInward = 4.0;
   Vec3 c;
   int crease = -1;
   if (!reflex.nearest(p, reach, &c, &crease)) return std::nullopt;
-  return c + depth * features.inward[crease];
+  const Vec3& w = features.inward[crease];
+  if (!(w.norm() <= kMaxInward)) return std::nullopt;
+  return c + depth * w;
 }
 
 std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
