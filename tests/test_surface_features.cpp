@@ -25,23 +25,36 @@ TriMesh unit_cube() {
   return t;
 }
 
-// The L-shaped prism [0,1]x[0,0.5]x[0,1] + [0,0.5]x[0,1]x[0,1], outward: one reflex crease, the
-// vertical edge at (0.5, 0.5) (vertices 3 and 9), where T folds into its inside.
-TriMesh l_prism() {
-  const double outline[6][2] = {{0, 0}, {1, 0}, {1, 0.5}, {0.5, 0.5}, {0.5, 1}, {0, 1}};  // counter-clockwise
+// The prism of unit height over a counter-clockwise outline in z = 0, its caps triangulated by
+// `cap` (counter-clockwise triangles of outline indices), outward.
+TriMesh prism(const std::vector<std::array<double, 2>>& outline, const std::vector<Tri>& cap) {
+  const int n = static_cast<int>(outline.size());
   TriMesh t;
   for (int z = 0; z < 2; ++z)
     for (const auto& q : outline) t.vertices.push_back(Vec3(q[0], q[1], z));
-  for (int i = 0; i < 6; ++i) {
-    const int j = (i + 1) % 6;
-    t.faces.push_back({i, j, j + 6});
-    t.faces.push_back({i, j + 6, i + 6});
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    t.faces.push_back({i, j, j + n});
+    t.faces.push_back({i, j + n, i + n});
   }
-  for (int i = 2; i < 6; ++i) {  // a fan from vertex 0, valid for this outline
-    t.faces.push_back({0, i, i - 1});          // bottom, facing -z
-    t.faces.push_back({6, 6 + i - 1, 6 + i});  // top, facing +z
+  for (const Tri& c : cap) {
+    t.faces.push_back({c[0], c[2], c[1]});              // bottom, facing -z
+    t.faces.push_back({c[0] + n, c[1] + n, c[2] + n});  // top, facing +z
   }
   return t;
+}
+
+// The L-shaped prism [0,1]x[0,0.5]x[0,1] + [0,0.5]x[0,1]x[0,1]: one reflex crease, the vertical
+// edge at (0.5, 0.5) (vertices 3 and 9), where T folds into its inside.
+TriMesh l_prism() {
+  return prism({{0, 0}, {1, 0}, {1, 0.5}, {0.5, 0.5}, {0.5, 1}, {0, 1}}, {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}});
+}
+
+// The unit square prism with a V-shaped notch cut from its top side down to (0.5, 0.3), 0.1 wide at
+// the top: the notch's bottom (vertices 4 and 11) is a reflex crease whose empty wedge is 8 degrees.
+TriMesh notched_prism() {
+  return prism({{0, 0}, {1, 0}, {1, 1}, {0.55, 1}, {0.5, 0.3}, {0.45, 1}, {0, 1}},
+               {{0, 1, 4}, {1, 2, 3}, {1, 3, 4}, {0, 4, 5}, {0, 5, 6}});
 }
 
 }  // namespace
@@ -128,4 +141,21 @@ TEST_CASE("a front vertex near a reflex crease goes to the crease's inward offse
   Vec3 q;
   CHECK(all.nearest(Vec3(0.95, 0.05, 0.5), 0.2, &q));
   CHECK_FALSE(reflex_crease_destination(Vec3(0.95, 0.05, 0.5), sharp, reflex, 0.2, 0.05));
+}
+
+TEST_CASE("no snap onto a reflex crease whose empty wedge is too narrow for M to turn at", "[features]") {
+  const TriMesh notched = notched_prism();
+  REQUIRE(notched.signed_volume() == Approx(1.0 - 0.5 * 0.1 * 0.7));  // outward
+  const SurfaceFeatures sharp = find_surface_features(notched, 60);
+  const std::vector<char> reflex_lines = long_reflex_lines(notched, sharp, 0.5);
+  int narrow = -1;
+  for (size_t i = 0; i < sharp.creases.size(); ++i)
+    if (reflex_lines[i]) narrow = static_cast<int>(i);
+  REQUIRE(narrow >= 0);
+  CHECK(sharp.creases[narrow] == std::array<int, 2>{4, 11});
+  CHECK(sharp.inward[narrow].norm() > 4);  // 1 / sin(4.1 degrees) = 14
+  const CreaseQuery reflex(notched, sharp, &reflex_lines);
+  Vec3 q;
+  REQUIRE(reflex.nearest(Vec3(0.5, 0.25, 0.5), 0.1, &q));  // within reach...
+  CHECK_FALSE(reflex_crease_destination(Vec3(0.5, 0.25, 0.5), sharp, reflex, 0.1, 0.05));  // ...but no snap
 }
