@@ -52,12 +52,14 @@ struct AdvanceOptions {
   // normals 60-120 degrees off the direction to T; umbrellas of 3-11 faces). Moving every
   // vertex that way wrinkles the fronts (tried and dropped, README). 0 = never (thesis).
   int toward_target_after_stalled_iterations = 0;
-  // A front vertex that made no progress this many iterations in a row and lies within
-  // reflex_snap_reach l of a reflex crease of T (T folds into its inside; edges sharper than
-  // crease_angle_deg) moves to the crease point nearest it, offset inward to depth d below both faces.
-  // Why: a chord of M's boundary from one face of a reflex crease to the other passes outside T, so
-  // the guard holds back every vertex whose umbrella spans the crease until M has vertices on it
-  // (fandisk: its fronts stall there). 0 = never.
+  // A front vertex that T held back in its last advance, that made no progress this many iterations
+  // in a row and that lies within reflex_snap_reach l of a reflex crease of T (T folds into its
+  // inside; edges sharper than crease_angle_deg, on reflex lines at least reflex_snap_min_line l
+  // long) moves to the crease point nearest it, offset inward to depth d below both faces, once per
+  // vertex and phase (core/advance/fronts.h, reflex_crease_destination). Why: a chord of M's boundary
+  // from one face of a reflex crease to the other passes outside T, so the guard holds back every
+  // vertex whose umbrella spans the crease until M has vertices along it (fandisk's fronts stall
+  // there). 0 = never (the default: measured, README).
   int reflex_snap_after_stalled_iterations = 0;
   double reflex_snap_reach = 1.0;     // x l
   double reflex_snap_min_line = 4.0;  // x l: only reflex creases on lines this long (long_reflex_lines)

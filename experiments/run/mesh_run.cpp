@@ -128,10 +128,10 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.needle_collapse_angle_deg = config.needle_collapse_angle;
   o.crease_angle_deg = config.crease_angle;
   o.crease_reach = config.crease_reach;
+  o.corner_reach = config.corner_reach;
   o.reflex_snap_after_stalled_iterations = config.reflex_snap_after_stalled;
   o.reflex_snap_reach = config.reflex_snap_reach;
   o.reflex_snap_min_line = config.reflex_snap_min_line;
-  o.corner_reach = config.corner_reach;
   o.frozen_pull_min_scaled_jacobian = config.frozen_pull_min_sj;
   o.frozen_pull_min_dihedral_deg = config.frozen_pull_min_dihedral;
   o.split_far_faces = config.split_far_faces;
