@@ -152,8 +152,11 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   // T's sharp features, for the snap onto reflex creases (in the loop) and the crease fit (at the end).
   const SurfaceFeatures features =
       o.crease_angle_deg > 0 ? find_surface_features(in.target, o.crease_angle_deg) : SurfaceFeatures{};
+  // The snap's creases; none (an empty query) where it is off.
   const std::vector<char> reflex_lines =
-      long_reflex_lines(in.target, features, o.reflex_snap_min_line * o.target_edge_length);
+      o.reflex_snap_after_stalled_iterations > 0
+          ? long_reflex_lines(in.target, features, o.reflex_snap_min_line * o.target_edge_length)
+          : std::vector<char>(features.creases.size(), 0);
   const CreaseQuery reflex_query(in.target, features, &reflex_lines);
   const ReflexCreases reflex{features, reflex_query};
 
