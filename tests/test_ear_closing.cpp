@@ -139,3 +139,69 @@ TEST_CASE("a crease folded nearly shut is merged instead of getting a flat ear t
     }
   }
 }
+
+namespace {
+
+// A regular tet (y, p, q, z) cut into the four tets around an inner point x, less the one on face
+// ypq: x sits at the bottom of a three-sided dent, a pit whose umbrella is its three faces. With x
+// half way from the centroid to z, the dent's faces meet at 82 degrees at each of x's edges.
+TetMesh tet_with_pit() {
+  TetMesh m;
+  const Vec3 y(1, 1, 1), p(1, -1, -1), q(-1, 1, -1), z(-1, -1, 1);
+  for (const Vec3& v : {y, p, q, z, Vec3(0.5 * z)}) m.add_vertex(v);
+  const int x = 4;
+  test::add_positive_tet(m, {x, 1, 2, 3});
+  test::add_positive_tet(m, {0, x, 2, 3});
+  test::add_positive_tet(m, {0, 1, x, 3});
+  m.rebuild_adjacency();
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a pit of M's boundary is filled by the ear tet over its three faces, only where asked", "[ear_closing]") {
+  const TriMesh target = far_sphere();
+  const AabbTree tree{face_boxes(target)};
+  TetMesh m = tet_with_pit();
+  MoveGuard guard{m, target, tree, 0.5, GuardOptions{}};
+  REQUIRE(m.boundary_faces().size() == 6);  // three faces of the big tet and the pit's three
+  REQUIRE(m.is_boundary_vertex(4));
+  EarClosing o;
+  o.max_angle_deg = 120;
+  SECTION("off: pq is an edge of M, so every edge of the pit is refused") {
+    const EarClosingStats s = close_boundary_ears(m, guard, o);
+    CHECK(s.closed == 0);
+    CHECK(s.refused_topology == 3);
+    CHECK(m.num_live_tets() == 3);
+  }
+  SECTION("on: one tet covers the three faces, the pit's bottom goes inside M") {
+    o.fill_pits = true;
+    const EarClosingStats s = close_boundary_ears(m, guard, o);
+    CHECK(s.closed == 1);
+    CHECK(s.pits == 1);
+    CHECK(m.num_live_tets() == 4);
+    CHECK(m.boundary_faces().size() == 4);  // the big tet's
+    CHECK_FALSE(m.is_boundary_vertex(4));
+    REQUIRE(m.check_invariants().ok);  // exact positive orientation, closed manifold boundary
+    CHECK(guard.boundary().num_faces() == 4);
+  }
+  SECTION("on, but T runs through the face the tet would expose: refused") {
+    TriMesh crossing = far_sphere();
+    const int base = static_cast<int>(crossing.vertices.size());
+    // a small triangle standing across the big tet's face ypq at its middle
+    const Vec3 mid = (Vec3(1, 1, 1) + Vec3(1, -1, -1) + Vec3(-1, 1, -1)) / 3;
+    const Vec3 n = (Vec3(1, -1, -1) - Vec3(1, 1, 1)).cross(Vec3(-1, 1, -1) - Vec3(1, 1, 1)).normalized();
+    const Vec3 u = (Vec3(1, -1, -1) - Vec3(1, 1, 1)).normalized();
+    crossing.vertices.push_back(mid + 0.2 * n);
+    crossing.vertices.push_back(mid - 0.2 * n + 0.2 * u);
+    crossing.vertices.push_back(mid - 0.2 * n - 0.2 * u);
+    crossing.faces.push_back({base, base + 1, base + 2});
+    const AabbTree crossing_tree{face_boxes(crossing)};
+    MoveGuard crossing_guard{m, crossing, crossing_tree, 0.5, GuardOptions{}};
+    o.fill_pits = true;
+    const EarClosingStats s = close_boundary_ears(m, crossing_guard, o);
+    CHECK(s.closed == 0);
+    CHECK(s.refused_target == 3);
+    CHECK(m.num_live_tets() == 3);
+  }
+}

@@ -274,6 +274,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     rep.ears = close_boundary_ears(mesh, guard, o.ear_closing);
     result.ears_closed += rep.ears.closed;
     result.ears_merged += rep.ears.merged;
+    result.ears_pits += rep.ears.pits;
     rep.seconds.advance += since(t);
 
     t = Clock::now();

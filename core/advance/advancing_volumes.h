@@ -220,6 +220,7 @@ struct AdvanceResult {
   long long relaxed_splits = 0;          // far faces split onto T with the tets around relaxed
   long long ears_closed = 0;             // summed over the iterations
   long long ears_merged = 0;             // flat ears whose fold was merged, summed over the iterations
+  long long ears_pits = 0;               // of ears_closed, those that filled a pit (EarClosing::fill_pits)
   std::vector<StageQuality> end_stages;  // in the order they ran
   double seconds = 0;
 };

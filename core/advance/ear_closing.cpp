@@ -58,16 +58,40 @@ std::vector<Ear> find_ears(const TetMesh& mesh, const BoundaryIndex& boundary, c
   return ears;
 }
 
+void glue(TetMesh& mesh, int t, int local, const BoundaryFace& behind) {
+  mesh.neighbours[t][local] = behind.tet;
+  mesh.neighbours[behind.tet][behind.local] = t;
+}
+
 // Adds tet xypq behind the ear's two faces and glues it to the tets there; returns its slot.
 int add_ear_tet(TetMesh& mesh, const Ear& e) {
   const int t = mesh.add_tet({e.x, e.y, e.p, e.q});  // q above xyp: positive if the caller checked
   // Local face 3 (opposite q) is (x, p, y): face f1 seen from the new tet; local face 2 (opposite p)
   // is (x, y, q): face f2 seen from it.
-  mesh.neighbours[t][3] = e.f1.tet;
-  mesh.neighbours[e.f1.tet][e.f1.local] = t;
-  mesh.neighbours[t][2] = e.f2.tet;
-  mesh.neighbours[e.f2.tet][e.f2.local] = t;
+  glue(mesh, t, 3, e.f1);
+  glue(mesh, t, 2, e.f2);
   return t;
+}
+
+// The boundary face running u -> v -> w (in any rotation), as its id in the index; -1 if none.
+int find_face(const BoundaryIndex& boundary, int u, int v, int w) {
+  for (const int* f = boundary.umbrella_begin(u); f != boundary.umbrella_end(u); ++f) {
+    const Tri& t = boundary.face(*f);
+    for (int k = 0; k < 3; ++k)
+      if (t[k] == u && t[(k + 1) % 3] == v && t[(k + 2) % 3] == w) return *f;
+  }
+  return -1;
+}
+
+// A pit (see the header): the ear tet's new face (x, q, p) or (y, p, q) is already on M's boundary,
+// turned the other way, as the third face of x's or y's umbrella; the ear tet then covers it too.
+struct Pit {
+  int face_x = -1, face_y = -1;  // ids in the guard's index of (x, p, q) and (y, q, p); -1: none
+  bool any() const { return face_x >= 0 || face_y >= 0; }
+};
+
+Pit find_pit(const BoundaryIndex& boundary, const Ear& e) {
+  return {find_face(boundary, e.x, e.p, e.q), find_face(boundary, e.y, e.q, e.p)};
 }
 
 Box3 box_of(const TetMesh& mesh, const std::vector<int>& tets) {
@@ -153,12 +177,18 @@ EarClosingStats close_boundary_ears(TetMesh& mesh, MoveGuard& guard, const EarCl
         else if (m == Merge::kRefused) ++stats.refused_shape;
         continue;
       }
-      if (pq_is_edge) {
+      const Pit pit = pq_is_edge && o.fill_pits ? find_pit(guard.boundary(), e) : Pit{};
+      if (pq_is_edge && !pit.any()) {
         ++stats.refused_topology;
         continue;
       }
-      const std::vector<Tri> exposed = {{e.x, e.q, e.p}, {e.y, e.p, e.q}};
-      if (!guard.replacement_keeps_boundary_embedded({e.index1, e.index2}, exposed)) {
+      std::vector<int> covered = {e.index1, e.index2};
+      std::vector<Tri> exposed;
+      if (pit.face_x >= 0) covered.push_back(pit.face_x);
+      else exposed.push_back({e.x, e.q, e.p});
+      if (pit.face_y >= 0) covered.push_back(pit.face_y);
+      else exposed.push_back({e.y, e.p, e.q});
+      if (!guard.replacement_keeps_boundary_embedded(covered, exposed)) {
         ++stats.refused_boundary;
         continue;
       }
@@ -166,7 +196,11 @@ EarClosingStats close_boundary_ears(TetMesh& mesh, MoveGuard& guard, const EarCl
         ++stats.refused_target;
         continue;
       }
-      add_ear_tet(mesh, e);
+      const int t = add_ear_tet(mesh, e);
+      // Local face 1 (opposite y) is (x, q, p), local face 0 (opposite x) is (y, p, q).
+      if (pit.face_x >= 0) glue(mesh, t, 1, guard.boundary().source(pit.face_x));
+      if (pit.face_y >= 0) glue(mesh, t, 0, guard.boundary().source(pit.face_y));
+      stats.pits += pit.any();
       changed.push_back(box);
       ++closed;
     }

@@ -23,6 +23,14 @@
 // merge_min_scaled_jacobian, the merged vertex's new boundary faces must cut neither the rest of M's
 // boundary nor T, and p and q may be at most |xy| apart (a merge moves the faces of the vertex removed
 // by that much).
+//
+// Where pq is an edge of M the ear tet would usually leave pq with four boundary faces, and the ear
+// is refused; but where x's whole umbrella is the ear's two faces and (x, p, q), a pit (x at the
+// bottom of a three-sided dent of M's boundary, left where fronts meet), the ear tet's new face
+// (x, q, p) is that third face turned over, so with fill_pits the tet covers all three and x goes
+// inside M; only (y, p, q) is exposed (none if y is a pit too: the tet fills a closed void). Measured
+// at the loop's end on the four models whose first attempt stalls at l = 2% (buste, hand_olivier,
+// table4_2, table8) and on devil at 3%: 2-21 such pits each, each refused at its three edges.
 #include "core/advance/move_guard.h"
 #include "core/mesh/tet_mesh.h"
 
@@ -32,12 +40,14 @@ struct EarClosing {
   double max_angle_deg = 0;  // exterior angle at the edge; 0: off
   double min_scaled_jacobian = 0.1;
   double merge_min_scaled_jacobian = 0;  // flat ears: merge p and q if the new tets reach this; 0: off
+  bool fill_pits = false;  // ears whose tet would cover a third boundary face too (see above)
   int max_passes = 8;  // each pass closes ears that do not touch each other, then re-indexes the boundary
 };
 
 struct EarClosingStats {
   long long candidates = 0;  // concave boundary edges under the angle (summed over passes)
   long long closed = 0;
+  long long pits = 0;    // of those closed, ears whose tet covered a pit's third face (or two: a void)
   long long merged = 0;  // flat ears whose fold was merged instead (not counted as refused_shape)
   // Why the others were left (first failing test; ears skipped for touching an ear closed in the
   // same pass are not counted: they are tried again in the next pass).

@@ -98,6 +98,7 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.ear_closing_angle = adv.number("ear_closing_angle", c.ear_closing_angle, 0.0, 120.0);
   c.ear_closing_min_sj = adv.number("ear_closing_min_sj", c.ear_closing_min_sj, 0.0, 1.0);
   c.ear_merge_min_sj = adv.number("ear_merge_min_sj", c.ear_merge_min_sj, 0.0, 1.0);
+  c.ear_fill_pits = adv.boolean("ear_fill_pits", c.ear_fill_pits);
   adv.finish();
 
   for (const nlohmann::json& patch : in.array("retry_on_stall")) {
@@ -185,7 +186,8 @@ nlohmann::json MeshConfig::resolved() const {
                    {"collapse_stragglers", collapse_stragglers}, {"final_edge_removal", final_edge_removal},
                    {"chord_split_fraction", chord_split_fraction}, {"fit_boundary_share", fit_boundary_share},
                    {"relax_stragglers", relax_stragglers}, {"ear_closing_angle", ear_closing_angle},
-                   {"ear_closing_min_sj", ear_closing_min_sj}, {"ear_merge_min_sj", ear_merge_min_sj}}},
+                   {"ear_closing_min_sj", ear_closing_min_sj}, {"ear_merge_min_sj", ear_merge_min_sj},
+                   {"ear_fill_pits", ear_fill_pits}}},
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
       {"retry_on_stall", retry_on_stall},

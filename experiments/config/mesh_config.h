@@ -58,6 +58,7 @@ struct MeshConfig {
   double ear_closing_angle = 0;         // after each advance: close concave boundary edges under this exterior angle, degrees; 0: off (thesis)
   double ear_closing_min_sj = 0.1;      // ... with tets of at least this scaled Jacobian
   double ear_merge_min_sj = 0;          // ... and ears flatter than that merged where the new tets reach this; 0: off
+  bool ear_fill_pits = false;           // ... and ears whose tet also covers a pit's third face closed (core/advance/ear_closing.h)
   // limits
   int max_iterations = 1000;
   double timeout_seconds = 0;  // 0: none

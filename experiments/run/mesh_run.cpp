@@ -147,6 +147,7 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.ear_closing.max_angle_deg = config.ear_closing_angle;
   o.ear_closing.min_scaled_jacobian = config.ear_closing_min_sj;
   o.ear_closing.merge_min_scaled_jacobian = config.ear_merge_min_sj;
+  o.ear_closing.fill_pits = config.ear_fill_pits;
   o.guard.max_bisections = config.max_bisections;
   o.advance_min_scaled_jacobian = config.advance_min_sj;
   o.freeze_after_stalled_iterations = config.freeze_after_stalled_iterations;
@@ -339,6 +340,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
       {"relaxed_splits", result.relaxed_splits},
       {"ears_closed", result.ears_closed},
       {"ears_merged", result.ears_merged},
+      {"ears_pits", result.ears_pits},
       {"end_stages", end_stages_json(result.end_stages)},
       {"worst_tet_relaxation", {{"tets_under_floors_before", result.worst_tet_relaxation.tets_under_floors_before},
                                 {"tets_under_floors_after", result.worst_tet_relaxation.tets_under_floors_after},
