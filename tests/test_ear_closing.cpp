@@ -145,10 +145,11 @@ namespace {
 // A regular tet (y, p, q, z) cut into the four tets around an inner point x, less the one on face
 // ypq: x sits at the bottom of a three-sided dent, a pit whose umbrella is its three faces. With x
 // half way from the centroid to z, the dent's faces meet at 82 degrees at each of x's edges.
+const Vec3 kPitY(1, 1, 1), kPitP(1, -1, -1), kPitQ(-1, 1, -1), kPitZ(-1, -1, 1);
+
 TetMesh tet_with_pit() {
   TetMesh m;
-  const Vec3 y(1, 1, 1), p(1, -1, -1), q(-1, 1, -1), z(-1, -1, 1);
-  for (const Vec3& v : {y, p, q, z, Vec3(0.5 * z)}) m.add_vertex(v);
+  for (const Vec3& v : {kPitY, kPitP, kPitQ, kPitZ, Vec3(0.5 * kPitZ)}) m.add_vertex(v);
   const int x = 4;
   test::add_positive_tet(m, {x, 1, 2, 3});
   test::add_positive_tet(m, {0, x, 2, 3});
@@ -189,9 +190,9 @@ TEST_CASE("a pit of M's boundary is filled by the ear tet over its three faces, 
     TriMesh crossing = far_sphere();
     const int base = static_cast<int>(crossing.vertices.size());
     // a small triangle standing across the big tet's face ypq at its middle
-    const Vec3 mid = (Vec3(1, 1, 1) + Vec3(1, -1, -1) + Vec3(-1, 1, -1)) / 3;
-    const Vec3 n = (Vec3(1, -1, -1) - Vec3(1, 1, 1)).cross(Vec3(-1, 1, -1) - Vec3(1, 1, 1)).normalized();
-    const Vec3 u = (Vec3(1, -1, -1) - Vec3(1, 1, 1)).normalized();
+    const Vec3 mid = (kPitY + kPitP + kPitQ) / 3;
+    const Vec3 n = (kPitP - kPitY).cross(kPitQ - kPitY).normalized();
+    const Vec3 u = (kPitP - kPitY).normalized();
     crossing.vertices.push_back(mid + 0.2 * n);
     crossing.vertices.push_back(mid - 0.2 * n + 0.2 * u);
     crossing.vertices.push_back(mid - 0.2 * n - 0.2 * u);

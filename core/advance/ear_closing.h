@@ -30,7 +30,8 @@
 // (x, q, p) is that third face turned over, so with fill_pits the tet covers all three and x goes
 // inside M; only (y, p, q) is exposed (none if y is a pit too: the tet fills a closed void). Measured
 // at the loop's end on the four models whose first attempt stalls at l = 2% (buste, hand_olivier,
-// table4_2, table8) and on devil at 3%: 2-21 such pits each, each refused at its three edges.
+// table4_2, table8) 1-3 such pits were left each (devil at 3%: about 20), each refused at its three
+// edges; filling them, all 35 models converge on their first attempt at 2% (README, row 21).
 #include "core/advance/move_guard.h"
 #include "core/mesh/tet_mesh.h"
 
