@@ -164,17 +164,17 @@ SizingSpec read_sizing_spec(const nlohmann::json& spec) {
 
 nlohmann::json resolved_sizing_spec(const nlohmann::json& spec) { return read_sizing_spec(spec).resolved; }
 
-Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays, double l) {
+Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const TargetThickness& thickness, double l) {
   const SizingSpec s = read_sizing_spec(spec);
   if (s.name != "thickness") return {nullptr, s.resolved};
-  return {std::make_unique<ThicknessSizing>(target, rays, l, s.thickness), s.resolved};
+  return {std::make_unique<ThicknessSizing>(target, thickness, l, s.thickness), s.resolved};
 }
 
-Made<SizingField> make_coarse_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays,
+Made<SizingField> make_coarse_sizing(const nlohmann::json& spec, const TriMesh& target, const TargetThickness& thickness,
                                      double l, double k, bool scaled) {
   const SizingSpec s = read_sizing_spec(spec);
   if (s.name != "thickness") return {nullptr, s.resolved};
-  return {std::make_unique<ThicknessSizing>(target, rays, k * l, scaled ? s.thickness.scaled(k) : s.thickness.coarsened(k)),
+  return {std::make_unique<ThicknessSizing>(target, thickness, k * l, scaled ? s.thickness.scaled(k) : s.thickness.coarsened(k)),
           s.resolved};
 }
 

@@ -14,6 +14,8 @@
 
 namespace advol {
 
+class TargetThickness;  // strategies/sizing/thickness_sizing.h
+
 struct StrategyInfo {
   std::string family;  // distance_field, target_queries, start_shape, smoother, refinement, sizing
   std::string name;
@@ -41,13 +43,13 @@ Made<DistanceField> make_distance_field(const nlohmann::json& spec, const TriMes
 // The sizing spec with every option filled in (for the resolved config).
 nlohmann::json resolved_sizing_spec(const nlohmann::json& spec);
 // "uniform" gives no strategy (the global l everywhere); `l` is the absolute target edge length.
-Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays, double l);
+Made<SizingField> make_sizing(const nlohmann::json& spec, const TriMesh& target, const TargetThickness& thickness, double l);
 // The sizing of a coarse-to-fine loop (advance.coarse_factor k > 1), relative to k l. `scaled`:
 // k times the spec's lengths everywhere (ThicknessSizingOptions::scaled), so that halving every edge
 // gives the lengths at l; else the spec's absolute lengths wherever they are below k l, so thin parts
 // get the lengths they get at l and only the thick ones coarsen (ThicknessSizingOptions::coarsened).
 // Null for uniform sizing.
-Made<SizingField> make_coarse_sizing(const nlohmann::json& spec, const TriMesh& target, const RayCaster& rays,
+Made<SizingField> make_coarse_sizing(const nlohmann::json& spec, const TriMesh& target, const TargetThickness& thickness,
                                      double l, double k, bool scaled);
 
 // Exact closest points and raycasts on T (one object serves both).

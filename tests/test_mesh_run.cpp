@@ -32,6 +32,17 @@ void check_output_mesh(const std::string& path) {
   CHECK(find_self_intersections(b.vertices, b.faces, std::vector<char>(b.faces.size(), 1), 1).pairs == 0);
 }
 
+// How often the loop's tet count grows more than 4x from one metrics row to the next: each switch
+// of coarse to fine that subdivides (splitting every edge of a tet makes 8).
+int subdivision_jumps(const std::string& metrics_path) {
+  std::vector<long long> tets;
+  std::ifstream metrics(metrics_path);
+  for (std::string line; std::getline(metrics, line);) tets.push_back(nlohmann::json::parse(line)["tets"].get<long long>());
+  int jumps = 0;
+  for (size_t i = 1; i < tets.size(); ++i) jumps += tets[i] > 4 * tets[i - 1];
+  return jumps;
+}
+
 }  // namespace
 
 TEST_CASE("advol mesh converges on the sphere with the default config at a coarse edge length", "[mesh]") {
@@ -234,15 +245,8 @@ TEST_CASE("coarse to fine advances at twice l, then refines M to l and finishes 
   CHECK(summary["scaled_jacobian"]["min"].get<double>() >= 0.2);
   CHECK(summary["min_dihedral_deg"].get<double>() >= 15.0);
   CHECK(read_json(dir.file("sphere.config.json"))["advance"]["coarse_factor"].get<double>() == 2.0);
-  // The loop's tet counts: coarse rows, then one jump by the refinement to l (splitting every edge
-  // of a tet makes 8), then fine rows to the end.
-  std::vector<long long> tets;
-  std::ifstream metrics(dir.file("sphere.metrics.jsonl"));
-  for (std::string line; std::getline(metrics, line);) tets.push_back(nlohmann::json::parse(line)["tets"].get<long long>());
-  REQUIRE(tets.size() >= 3);
-  int jumps = 0;
-  for (size_t i = 1; i < tets.size(); ++i) jumps += tets[i] > 4 * tets[i - 1];
-  CHECK(jumps == 1);
+  // The loop's tet counts: coarse rows, then one jump by the refinement to l, then fine rows to the end.
+  CHECK(subdivision_jumps(dir.file("sphere.metrics.jsonl")) == 1);
   // The output's edges are at l, not at the loop's 2 l.
   const TetMesh m = read_tet_mesh(out);
   std::vector<double> lengths;
@@ -253,6 +257,24 @@ TEST_CASE("coarse to fine advances at twice l, then refines M to l and finishes 
   const double l = l_fraction * summary["target"]["diagonal"].get<double>();
   CHECK(lengths[lengths.size() / 2] > 0.75 * l);
   CHECK(lengths[lengths.size() / 2] < 1.25 * l);
+}
+
+TEST_CASE("coarse to fine from four times l goes on at twice l before l, where T is thick at twice l", "[mesh]") {
+  // coarse_factor 4 on the sphere at l = 6%: nothing of it is thin at 2 l, so the loop starts at
+  // 4 l, and each switch subdivides once: two jumps by about 8 in the loop's tet counts.
+  test::TempDir dir;
+  const std::string out = dir.file("sphere.mesh");
+  const int code = test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out +
+                                   "' --set target_edge_length=0.06 --set advance.coarse_factor=4"
+                                   " --set limits.timeout_seconds=300 --quiet",
+                                   dir.file("log.txt"));
+  REQUIRE(code == 0);
+  check_output_mesh(out);
+  const auto summary = read_json(dir.file("sphere.summary.json"));
+  CHECK(summary["coarse_factor"].get<double>() == 4.0);
+  CHECK(summary["scaled_jacobian"]["min"].get<double>() >= 0.2);
+  CHECK(summary["min_dihedral_deg"].get<double>() >= 15.0);
+  CHECK(subdivision_jumps(dir.file("sphere.metrics.jsonl")) == 2);
 }
 
 TEST_CASE("coarse to fine on foot: lengths scaled from l subdivide onto l, absolute ones only past the gate", "[mesh]") {
@@ -271,6 +293,10 @@ TEST_CASE("coarse to fine on foot: lengths scaled from l subdivide onto l, absol
   };
   const auto scaled = summary_of("");
   CHECK(scaled["coarse_to_fine"].get<bool>());
+  CHECK(scaled["coarse_factor"].get<double>() == 2.0);
+  // From 4 l too: the toes are thinner than 4 l, so the sizing for 2 l refines more than 10% of T
+  // and the loop starts at 2 l.
+  CHECK(summary_of("--set advance.coarse_factor=4")["coarse_factor"].get<double>() == 2.0);
   CHECK(scaled["coarse_thin_volume_fraction"].get<double>() <= scaled["thin_volume_fraction"].get<double>() + 0.02);
   CHECK(scaled["coarse_subdivision"].get<bool>());
   const auto absolute = summary_of("--set advance.coarse_lengths_scaled=false --set advance.coarse_subdivision_max_thin_fraction=0.02");

@@ -55,7 +55,7 @@ TEST_CASE("sizing: the local length shrinks in a thin part, to thickness over ce
   SECTION("a ball thicker than 2 l keeps l everywhere") {
     const TriMesh t = squashed_sphere(1.0);
     const EmbreeTarget rays(t);
-    const ThicknessSizing sizing(t, rays, l, o);
+    const ThicknessSizing sizing(t, TargetThickness(t, rays), l, o);
     // Exactly 1, not 1 minus rounding: a scale below 1 would count as locally sized.
     int below = 0;
     for (double x = -0.9; x < 0.9; x += 0.0731)
@@ -67,13 +67,13 @@ TEST_CASE("sizing: the local length shrinks in a thin part, to thickness over ce
   SECTION("a disc 0.2 thick gets about 0.1 / l at its centre, and no less than min_scale") {
     const TriMesh t = squashed_sphere(0.1);
     const EmbreeTarget rays(t);
-    const ThicknessSizing sizing(t, rays, l, o);
+    const ThicknessSizing sizing(t, TargetThickness(t, rays), l, o);
     const double centre = sizing.scale_at(Vec3(0, 0, 0));
     CHECK(centre >= o.min_scale);
     CHECK(centre <= 1.3 * 0.2 / (o.cells_across * l));
     CHECK(sizing.refined_fraction() > 0.0);
     o.min_scale = 0.5;
-    CHECK(ThicknessSizing(t, rays, l, o).scale_at(Vec3(0, 0, 0)) == Approx(0.5).margin(1e-6));
+    CHECK(ThicknessSizing(t, TargetThickness(t, rays), l, o).scale_at(Vec3(0, 0, 0)) == Approx(0.5).margin(1e-6));
   }
 }
 
@@ -85,9 +85,10 @@ TEST_CASE("sizing: at k l, scaled options give k times the lengths at l, coarsen
   const EmbreeTarget rays(t);
   ThicknessSizingOptions o;
   o.min_scale = 0.05;
-  const ThicknessSizing fine(t, rays, l, o);
-  const ThicknessSizing scaled(t, rays, k * l, o.scaled(k));
-  const ThicknessSizing coarsened(t, rays, k * l, o.coarsened(k));
+  const TargetThickness thickness(t, rays);  // one set of rays for the three
+  const ThicknessSizing fine(t, thickness, l, o);
+  const ThicknessSizing scaled(t, thickness, k * l, o.scaled(k));
+  const ThicknessSizing coarsened(t, thickness, k * l, o.coarsened(k));
   int compared = 0;
   for (int i = -3; i <= 3; ++i)
     for (int j = -3; j <= 3; ++j) {
@@ -131,10 +132,10 @@ TEST_CASE("sizing: where T curves too tightly for chords of length l, the local 
   const EmbreeTarget rays(t);
   ThicknessSizingOptions o;
   o.min_scale = 0.1;
-  SECTION("ignored by default: the ball is thicker than 2 l") { CHECK(ThicknessSizing(t, rays, l, o).refined_fraction() == 0.0); }
+  SECTION("ignored by default: the ball is thicker than 2 l") { CHECK(ThicknessSizing(t, TargetThickness(t, rays), l, o).refined_fraction() == 0.0); }
   SECTION("a chord may stray 0.005: the length near T is about l sqrt(0.005 / 0.02) = l / 2, and l deep inside") {
     o.max_chord_deviation = 0.005 / l;
-    const ThicknessSizing sizing(t, rays, l, o);
+    const ThicknessSizing sizing(t, TargetThickness(t, rays), l, o);
     for (const Vec3& p : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0.6, 0, 0.8)}) {
       INFO(p.transpose());
       CHECK(sizing.scale_at(0.99 * p) >= 0.45);
@@ -142,6 +143,6 @@ TEST_CASE("sizing: where T curves too tightly for chords of length l, the local 
     }
     CHECK(sizing.scale_at(Vec3::Zero()) == 1.0);
     o.max_chord_deviation = 0.03 / l;  // more than the sphere's 0.02: no effect
-    CHECK(ThicknessSizing(t, rays, l, o).refined_fraction() == 0.0);
+    CHECK(ThicknessSizing(t, TargetThickness(t, rays), l, o).refined_fraction() == 0.0);
   }
 }

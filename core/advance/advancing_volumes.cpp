@@ -104,12 +104,12 @@ MoveStats advance_fronts(TetMesh& mesh, MoveGuard& guard, const std::vector<std:
   return stats;
 }
 
-// The loop's options under coarse to fine: every length the advance is judged by, coarse_factor times l.
-AdvanceOptions coarse_loop_options(const AdvanceOptions& o) {
+// The loop's options under coarse to fine: every length the advance is judged by, k times l.
+AdvanceOptions coarse_loop_options(const AdvanceOptions& o, double k) {
   AdvanceOptions loop = o;
-  loop.target_edge_length *= o.coarse_factor;
-  loop.inactive_threshold *= o.coarse_factor;
-  loop.max_step *= o.coarse_factor;
+  loop.target_edge_length *= k;
+  loop.inactive_threshold *= k;
+  loop.max_step *= k;
   return loop;
 }
 
@@ -139,9 +139,10 @@ bool final_round_settled(const std::vector<RoundQuality>& rounds, double min_gai
 }
 
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, IterationObserver* observer) {
-  bool coarse_phase = o.coarse_factor > 1;
-  AdvanceOptions loop = coarse_phase ? coarse_loop_options(o) : o;  // the loop's lengths, now
-  const SizingField* loop_sizing = coarse_phase ? in.coarse_sizing : in.sizing;
+  double level = std::max(1.0, o.coarse_factor);  // the loop's lengths are level x l, now
+  auto sizing_at = [&](double k) { return k > 1 ? (in.coarse_sizing ? in.coarse_sizing(k) : nullptr) : in.sizing; };
+  AdvanceOptions loop = coarse_loop_options(o, level);  // o itself at level 1 (lengths times 1, exactly)
+  const SizingField* loop_sizing = sizing_at(level);
   const auto t_start = Clock::now();
   AdvanceResult result;
   result.mesh = in.start.build(in.seed, in.start_diagonal);
@@ -164,21 +165,23 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     for (int k = 0; k < passes; ++k) stats += in.smoother.smooth(mesh, guard);
   };
 
-  // Coarse to fine: when the coarse loop has no front left, M is refined to l and the loop goes on at
-  // l, so the vertices the coarse d left short of T advance the rest of the way under the guard.
+  // Coarse to fine: when the coarse loop has no front left, M is refined to half the loop's length
+  // (l at the last level) and the loop goes on there, so the vertices the coarse d left short of T
+  // advance the rest of the way under the guard.
   double switch_seconds = 0;  // that refinement's time, reported with the next iteration's
-  auto switch_to_fine = [&] {
+  auto switch_to_finer = [&] {
     const auto t0 = Clock::now();
-    coarse_phase = false;
-    loop = o;
-    loop_sizing = in.sizing;
-    activity_options = ActivityOptions{o.inactive_threshold, o.field_tolerance};
-    // The local lengths start again from l (apply_sizing only ever lowers them).
+    const double from = level;
+    level = level > 2 ? level / 2 : 1;
+    loop = coarse_loop_options(o, level);
+    loop_sizing = sizing_at(level);
+    activity_options = ActivityOptions{loop.inactive_threshold, loop.field_tolerance};
+    // The local lengths start again from the new level's (apply_sizing only ever lowers them).
     mesh.vertex_attributes.erase(kSizeScaleAttribute);
     if (o.coarse_subdivision)
-      for (double k = o.coarse_factor; k >= 2 && red_subdivide_all(mesh).applied; k /= 2) {}
-    if (in.sizing) apply_sizing(mesh, *in.sizing);
-    in.refinement.refine(mesh, o.target_edge_length);
+      for (double k = from; k >= 2 * level && red_subdivide_all(mesh).applied; k /= 2) {}
+    if (loop_sizing) apply_sizing(mesh, *loop_sizing);
+    in.refinement.refine(mesh, loop.target_edge_length);
     mesh.compact();
     guard.rebuild();
     MoveStats spread;  // the new vertices spread; not an iteration's moves
@@ -250,9 +253,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       active[v] = activity[v].active ? 1.0 : 0.0;
       distance[v] = activity[v].distance;
     }
-    if (fronts.empty() && coarse_phase) {
-      switch_to_fine();
-      --it;  // the iteration starts again at l
+    if (fronts.empty() && level > 1) {
+      switch_to_finer();
+      --it;  // the iteration starts again at the finer length
       continue;
     }
     if (fronts.empty()) {

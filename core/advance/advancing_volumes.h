@@ -33,13 +33,17 @@ struct AdvanceOptions {
   double max_step = 0;             // ... capped at this absolute length
   double max_step_local = 0;       // ... and at this fraction of the vertex's mean edge length (0: off)
   // Coarse to fine: the loop advances with target length, d and step cap all coarse_factor times
-  // larger (and AdvanceInputs::coarse_sizing) until no front is left; then M is refined to l and the
-  // loop goes on at l, and the end-of-run stages all work at l. 1: off (the thesis's single scale).
+  // larger (and AdvanceInputs::coarse_sizing) until no front is left; then M is refined to half
+  // that (or l, whichever is longer) and the loop goes on there, down to l, and the end-of-run
+  // stages all work at l. 1: off (the thesis's single scale).
   double coarse_factor = 1;
-  // At that switch, M is first red-subdivided (every tet into 8, every edge halved: red_subdivision.h)
-  // as many times as halving keeps the loop's length at or above l (coarse_factor 2: once, 4: twice),
-  // then refined as usual: the coarse edges, between the refinement's bounds at k l, land between
-  // them at l (where the coarse sizing is k times the fine one: AdvanceInputs::coarse_sizing), so
+  // Above 2 the switch goes one level at a time: from 4 l, the loop goes on at 2 l (with
+  // AdvanceInputs::coarse_sizing at 2) until no front is left there, then at l. The fronts that a
+  // thin passage held back at 4 l go on at 2 l, where the loop is still cheap, instead of at l.
+  // At each switch, M is first red-subdivided (every tet into 8, every edge halved:
+  // red_subdivision.h) if halving keeps the loop's length at or above the next level's, then
+  // refined as usual: the coarse edges, between the refinement's bounds at k l, land between them
+  // at k l / 2 (where the coarse sizing is k times the fine one: AdvanceInputs::coarse_sizing), so
   // little is left to split or collapse.
   bool coarse_subdivision = false;
   // A front vertex that makes no progress (its distance to T does not shrink by 1% and it does not
@@ -237,10 +241,11 @@ struct AdvanceInputs {
   // Local target lengths inside T; null: l everywhere. Each iteration every vertex's "size_scale"
   // drops to the field's value at its position (it never grows back: splits interpolate it).
   const SizingField* sizing = nullptr;
-  // The loop's sizing when AdvanceOptions::coarse_factor > 1, relative to coarse_factor * l: k times
-  // `sizing`'s lengths, or its lengths wherever they are below k l (strategies/registry.h,
-  // make_coarse_sizing; null: coarse_factor * l everywhere). `sizing` takes over after the loop.
-  const SizingField* coarse_sizing = nullptr;
+  // The loop's sizing at factor k > 1 (AdvanceOptions::coarse_factor, and each halved factor the
+  // switch steps through), relative to k l: k times `sizing`'s lengths, or its lengths wherever they are
+  // below k l (strategies/registry.h, make_coarse_sizing). Empty, or null for a factor: k l
+  // everywhere. `sizing` takes over at l.
+  std::function<const SizingField*(double factor)> coarse_sizing;
 };
 
 AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& options,

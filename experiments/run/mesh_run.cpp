@@ -24,6 +24,7 @@
 #include "experiments/run/iteration_metrics.h"
 #include "experiments/run/retry_policy.h"
 #include "strategies/registry.h"
+#include "strategies/sizing/thickness_sizing.h"
 #include "strategies/sizing/thin_fraction.h"
 #include "strategies/target/seed.h"
 
@@ -80,7 +81,8 @@ class RunObserver : public IterationObserver {
 // Whether an attempt ran coarse to fine and switched by subdivision (`ran`: its config after the
 // thin-fraction gates).
 nlohmann::json coarse_flags(const MeshConfig& ran) {
-  return {{"coarse_to_fine", ran.coarse_factor > 1}, {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}};
+  return {{"coarse_to_fine", ran.coarse_factor > 1}, {"coarse_factor", ran.coarse_factor},
+          {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}};
 }
 
 // One attempt of the loop, for the summary: the patch it ran with, coarse_flags, and how it ended.
@@ -196,7 +198,8 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   auto field = make_distance_field(config.distance_field, target);
   const ExactTargetQueries exact = make_target_queries(config.target_queries, target);
   const SeedPoint seed = find_seed(*field.strategy, *exact.closest, target);
-  const auto sizing = make_sizing(config.sizing, target, *exact.rays, l);
+  const TargetThickness thickness(target, *exact.rays);
+  const auto sizing = make_sizing(config.sizing, target, thickness, l);
   const double thin_fraction = thin_volume_fraction(target, *field.strategy, sizing.strategy.get());
   // The coarse loop's sizing, per (coarse_factor, coarse_lengths_scaled): built when an attempt first
   // asks for it, so a retry that patches either runs with the field it names, not the first attempt's.
@@ -208,10 +211,19 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   auto coarse_sizing_of = [&](const MeshConfig& c) -> const CoarseSizing& {
     CoarseSizing& s = coarse_sizings[{c.coarse_factor, c.coarse_lengths_scaled}];
     if (c.coarse_factor > 1 && !s.field.strategy) {
-      s.field = make_coarse_sizing(c.sizing, target, *exact.rays, l, c.coarse_factor, c.coarse_lengths_scaled);
+      s.field = make_coarse_sizing(c.sizing, target, thickness, l, c.coarse_factor, c.coarse_lengths_scaled);
       if (s.field.strategy) s.thin_fraction = thin_volume_fraction(target, *field.strategy, s.field.strategy.get());
     }
     return s;
+  };
+  // How much of T the sizing built for k l refines (the gate of a loop that starts above 2 l): built
+  // only for the factors a config asks about. Keyed by k alone, as the coarse sizings are: a retry
+  // cannot patch the sizing.
+  std::map<double, double> thin_fractions_at;
+  auto thin_fraction_at = [&](const MeshConfig& c, double k) {
+    if (const auto it = thin_fractions_at.find(k); it != thin_fractions_at.end()) return it->second;
+    const auto at_k = make_sizing(c.sizing, target, thickness, k * l);
+    return thin_fractions_at[k] = thin_volume_fraction(target, *field.strategy, at_k.strategy.get());
   };
   const AabbTree target_tree(face_boxes(target));
   const double setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -227,8 +239,17 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   // thinner than 2 k l, halving their edges overshoots l and the collapses that follow leave flat
   // tets (l = 2%: foot, frog, femur, buste at 12-58% of T: min SJ 0.08-0.17 against 0.21-0.26 without;
   // moai at 5%: 0.19 and 14.6 degrees). Scaled coarse lengths halve onto l everywhere: no gate needed.
+  // A loop that would start above 2 l starts at k l only where T is thick at k l / 2 too (the sizing
+  // for that length refines at most the same fraction of T), else one level finer: from 4 l the
+  // front cannot enter parts that are thin at 2 l, and what it leaves there costs more than the
+  // cheaper coarse loop saves (l = 2%, from 4 l everywhere: femur's mean SJ 0.723 -> 0.718, hand_olivier's
+  // min SJ 0.218 -> 0.145, devil and fandisk retried; where T is thick at 4% of the diagonal, mean
+  // SJ 0.741-0.746 -> 0.756-0.768 on six models).
   auto effective = [&](MeshConfig variant) {
     if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
+    while (variant.coarse_factor > 2 &&
+           thin_fraction_at(variant, variant.coarse_factor / 2) > variant.coarse_max_thin_fraction)
+      variant.coarse_factor /= 2;
     if (coarse_sizing_of(variant).thin_fraction > variant.coarse_subdivision_max_thin_fraction)
       variant.coarse_subdivision = false;
     return variant;
@@ -240,13 +261,23 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     auto smoother = make_smoother(variant.smoother);
     AdvanceOptions o = advance_options(variant, l, d, field_tolerance);
     o.timeout_seconds = timeout_seconds;
+    // The coarse sizing at each factor the loop runs at (each switch halves it).
+    auto coarse_sizing = [&](double k) {
+      MeshConfig at_k = variant;
+      at_k.coarse_factor = k;
+      return coarse_sizing_of(at_k).field.strategy.get();
+    };
     const AdvanceInputs in{target, target_tree, queries, *start.strategy, *refinement.strategy, *smoother.strategy,
-                           seed.point, seed.distance, sizing.strategy.get(), coarse_sizing_of(variant).field.strategy.get()};
+                           seed.point, seed.distance, sizing.strategy.get(), coarse_sizing};
     return advance_volumes(in, o, &observer);
   };
   const MeshConfig first = effective(config);
-  if (first.coarse_factor != config.coarse_factor)
+  if (first.coarse_factor == 1 && config.coarse_factor > 1)
     say("advol mesh: the sizing refines " + std::to_string(thin_fraction) + " of T's volume: no coarse to fine");
+  else if (first.coarse_factor != config.coarse_factor)
+    say("advol mesh: the sizing for " + nlohmann::json(first.coarse_factor).dump() + " x l refines " +
+        std::to_string(thin_fraction_at(first, first.coarse_factor)) + " of T's volume: coarse to fine from " +
+        nlohmann::json(first.coarse_factor).dump() + " x l, not " + nlohmann::json(config.coarse_factor).dump());
   AdvanceResult result = run_attempt(first, config.timeout_seconds);
   nlohmann::json attempts = nlohmann::json::array();
   attempts.push_back(attempt_json(nlohmann::json::object(), first, result));

@@ -104,7 +104,7 @@ std::vector<double> vertex_flatness_deviation(const TriMesh& target, double radi
   return deviation;
 }
 
-ThicknessSizing::ThicknessSizing(const TriMesh& target, const RayCaster& rays, double l, ThicknessSizingOptions o) {
+ThicknessSizing::ThicknessSizing(const TriMesh& target, const TargetThickness& target_thickness, double l, ThicknessSizingOptions o) {
   // Cells of l/2 (no finer than 1/160 of the largest extent: the sizes are smooth by construction).
   const Box3 box = target.bounding_box();
   const double extent = (box.hi - box.lo).maxCoeff();
@@ -115,7 +115,7 @@ ThicknessSizing::ThicknessSizing(const TriMesh& target, const RayCaster& rays, d
 
   // Splat each thin vertex's scale over the ball of its thickness: that covers the cross-section of
   // the thin part it sits on.
-  const std::vector<double> thickness = vertex_thickness(target, rays);
+  const std::vector<double>& thickness = target_thickness.at_vertices();
   for (size_t v = 0; v < target.vertices.size(); ++v) {
     const double s = std::max(o.min_scale, thickness[v] / (o.cells_across * l));
     if (!(s < 1)) continue;

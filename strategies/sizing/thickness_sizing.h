@@ -56,6 +56,25 @@ struct ThicknessSizingOptions {
 // T's thickness at each of its vertices: the median distance along rays cast inward from the vertex
 // (its normal and a cone of 30 degrees around it) to where they leave T; +inf where no ray hits.
 std::vector<double> vertex_thickness(const TriMesh& target, const RayCaster& rays);
+// vertex_thickness, cast on first use and kept: the sizings one run builds (at l, at each coarse
+// loop's length, for the coarse gates) share one set of rays, the bulk of building one.
+class TargetThickness {
+ public:
+  TargetThickness(const TriMesh& target, const RayCaster& rays) : target_(target), rays_(rays) {}
+  const std::vector<double>& at_vertices() const {
+    if (!cast_) {
+      values_ = vertex_thickness(target_, rays_);
+      cast_ = true;
+    }
+    return values_;
+  }
+
+ private:
+  const TriMesh& target_;
+  const RayCaster& rays_;
+  mutable bool cast_ = false;
+  mutable std::vector<double> values_;
+};
 // How far T leaves the tangent plane of each of its vertices within `radius` of it: the largest
 // |(q - p) . n| over the points q of T that near (its vertices, and where its edges leave the ball).
 std::vector<double> vertex_flatness_deviation(const TriMesh& target, double radius);
@@ -63,7 +82,7 @@ std::vector<double> vertex_flatness_deviation(const TriMesh& target, double radi
 class ThicknessSizing : public SizingField {
  public:
   // `l` is the global target edge length (absolute).
-  ThicknessSizing(const TriMesh& target, const RayCaster& rays, double l, ThicknessSizingOptions options);
+  ThicknessSizing(const TriMesh& target, const TargetThickness& thickness, double l, ThicknessSizingOptions options);
   double scale_at(const Vec3& p) const override;
   // Fraction of grid nodes with a scale below 1 (how much of the box the field refines).
   double refined_fraction() const;
