@@ -32,14 +32,17 @@ TEST_CASE("a retry's patch merges into the config, and a patch naming another st
   CHECK(parse_mesh_config(base.resolved()).retry_on_stall == base.retry_on_stall);
   // The default config's retries parse against it.
   const MeshConfig defaults = parse_mesh_config(default_mesh_config_json());
-  REQUIRE(defaults.retry_on_stall.size() == 5);
-  CHECK(defaults.coarse_factor == 2.0);
-  // A stalled run is retried coarse to fine with absolute coarse lengths, then at l alone.
-  const MeshConfig absolute = patched_mesh_config(defaults, defaults.retry_on_stall[0]);
+  REQUIRE(defaults.retry_on_stall.size() == 6);
+  CHECK(defaults.coarse_factor == 4.0);
+  // A stalled run is retried from 2 l, then from 2 l with absolute coarse lengths, then at l alone.
+  const MeshConfig from_two = patched_mesh_config(defaults, defaults.retry_on_stall[0]);
+  CHECK(from_two.coarse_factor == 2.0);
+  CHECK(from_two.coarse_lengths_scaled);
+  const MeshConfig absolute = patched_mesh_config(defaults, defaults.retry_on_stall[1]);
   CHECK(absolute.coarse_factor == 2.0);
   CHECK(defaults.coarse_lengths_scaled);
   CHECK_FALSE(absolute.coarse_lengths_scaled);
-  for (size_t k = 1; k < defaults.retry_on_stall.size(); ++k)
+  for (size_t k = 2; k < defaults.retry_on_stall.size(); ++k)
     CHECK(patched_mesh_config(defaults, defaults.retry_on_stall[k]).coarse_factor == 1.0);
 }
 
