@@ -1,6 +1,8 @@
 // The advancing loop's parts: the move guard's refusals, activity and fronts, start shapes.
 #include <catch2/catch.hpp>
 
+#include <atomic>
+
 #include "core/advance/advancing_volumes.h"
 #include "core/advance/boundary_fit.h"
 #include "core/advance/boundary_needles.h"
@@ -168,6 +170,57 @@ TEST_CASE("a front splits in two when the vertices between its halves go inactiv
   CHECK(by_ray[0].active);
   CHECK(by_ray[0].by_ray);
   CHECK(by_ray[0].distance == 5);
+}
+
+TEST_CASE("with a memo, activity asks T again only at vertices that moved or whose normal turned", "[advance]") {
+  // Every vertex of a single tet 0.05 from T (d = 0.1): each is a candidate, asked for its exact
+  // distance and its ray. The counting target tells how many queries each call made.
+  struct CountingTarget : FakeTarget {
+    mutable std::atomic<int> closest_calls{0}, ray_calls{0};
+    ClosestPoint closest(const Vec3& p) const override { ++closest_calls; return FakeTarget::closest(p); }
+    RayHit first_hit(const Vec3& o, const Vec3& d, double m) const override { ++ray_calls; return FakeTarget::first_hit(o, d, m); }
+  } target;
+  target.distance = [](const Vec3& p) { return p.norm() > 1.05 ? 0.2 : 0.05; };
+  TetMesh m = test::single_tet();
+  BoundaryIndex boundary;
+  boundary.build(m, 1.0);
+  const TargetQueries q{target, target, target};
+  const ActivityOptions opt{0.1, 0.0};
+  ActivityMemo memo;
+  auto same_as_without_memo = [&](const std::vector<VertexActivity>& with) {
+    const std::vector<VertexActivity> without = classify_activity(m, boundary, q, opt);
+    for (int v = 0; v < 4; ++v) {
+      CHECK(with[v].active == without[v].active);
+      CHECK(with[v].distance == without[v].distance);
+    }
+  };
+  const auto first = classify_activity(m, boundary, q, opt, &memo);
+  CHECK(target.closest_calls == 4);
+  CHECK(target.ray_calls == 4);
+  same_as_without_memo(first);
+  target.closest_calls = target.ray_calls = 0;
+  const auto again = classify_activity(m, boundary, q, opt, &memo);  // nothing moved: nothing asked
+  CHECK(target.closest_calls == 0);
+  CHECK(target.ray_calls == 0);
+  same_as_without_memo(again);
+  // Vertex 3 moves a little (still 0.05 from T): its distance and ray are asked anew; the others
+  // keep their distances, and of their rays only vertex 0's is cast again, its normal turning with
+  // vertex 3's faces (vertex 1's and 2's stay (1, 0, 0) and (0, 1, 0) wherever 3 is on the z axis).
+  auto with_vertex_3_at = [&](const Vec3& p) {
+    m.positions[3] = p;
+    boundary.build(m, 1.0);
+    target.closest_calls = target.ray_calls = 0;
+    return classify_activity(m, boundary, q, opt, &memo);
+  };
+  const auto moved = with_vertex_3_at(Vec3(0, 0, 1.01));
+  CHECK(target.closest_calls == 1);
+  CHECK(target.ray_calls == 2);
+  same_as_without_memo(moved);
+  // Out to 0.2 from T, it is active by the field alone: nothing exact is asked of it.
+  const auto out = with_vertex_3_at(Vec3(0, 0, 1.2));
+  CHECK(target.closest_calls == 0);
+  CHECK(out[3].active);
+  same_as_without_memo(out);
 }
 
 TEST_CASE("where M's local length is shorter, a vertex must come nearer to T to count as there", "[advance][sizing]") {

@@ -195,6 +195,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     switch_seconds = since(t0);
   };
 
+  ActivityMemo activity_memo;  // T's answers at the boundary vertices, from one iteration to the next
   result.stop_reason = "iteration cap";
   for (int it = 1; it <= o.max_iterations; ++it) {
     IterationReport rep;
@@ -202,7 +203,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     const double checks_before = guard.check_seconds();
 
     auto t = Clock::now();
-    auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options);
+    auto activity = classify_activity(mesh, guard.boundary(), in.queries, activity_options, &activity_memo);
     if (const std::vector<double>* was_active = mesh.vertex_attributes.find("active");
         was_active && o.reactivation_factor > 1) {
       const double reactivation_distance = loop.reactivation_factor * loop.inactive_threshold;

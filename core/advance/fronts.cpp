@@ -2,6 +2,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include <cmath>
+#include <limits>
+
 #include "core/ops/edge_sizing.h"
 
 namespace advol {
@@ -41,12 +44,16 @@ std::optional<Vec3> reflex_crease_destination(const Vec3& p, const SurfaceFeatur
 }
 
 std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
-                                              const TargetQueries& target, const ActivityOptions& options) {
+                                              const TargetQueries& target, const ActivityOptions& options,
+                                              ActivityMemo* memo) {
   std::vector<VertexActivity> activity(mesh.num_vertices());
   const auto& verts = boundary.boundary_vertices();
   // Where the local target length is shorter (vertex attribute "size_scale"), so is d: a vertex a
   // whole small tet away from T is not "at" T.
   const EdgeSizing local(1.0, mesh);
+  // What each vertex asked, for the memo (NaN distance, zero normal: not asked).
+  std::vector<double> exact_of(verts.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<ActivityMemo::Ray> ray_of(verts.size(), ActivityMemo::Ray{Vec3::Zero(), RayHit{}});
   // Each vertex is independent: queries run in parallel, results land in fixed slots (deterministic).
   tbb::parallel_for(size_t(0), verts.size(), [&](size_t k) {
     const int v = verts[k];
@@ -59,7 +66,8 @@ std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const Boundar
       a.distance = sampled;
       return;
     }
-    const double exact = target.closest.closest(p).distance;
+    const double* known = memo ? memo->distances.find(p) : nullptr;
+    const double exact = exact_of[k] = known ? *known : target.closest.closest(p).distance;
     if (exact > d) {
       a.active = true;
       a.distance = exact;
@@ -68,13 +76,26 @@ std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const Boundar
     // Candidate for inactive: confirmed only if T is within d along the normal too.
     const Vec3 n = boundary_vertex_normal(mesh, boundary, v);
     if (n == Vec3::Zero()) return;
-    const RayHit hit = target.rays.first_hit(p, n, std::numeric_limits<double>::infinity());
+    const ActivityMemo::Ray* cast = memo ? memo->rays.find(p) : nullptr;
+    ray_of[k] = cast && cast->normal == n
+                    ? *cast
+                    : ActivityMemo::Ray{n, target.rays.first_hit(p, n, std::numeric_limits<double>::infinity())};
+    const RayHit& hit = ray_of[k].hit;
     if (hit.hit && hit.distance > d) {
       a.active = true;
       a.by_ray = true;
       a.distance = hit.distance;
     }
   });
+  if (memo) {
+    for (size_t k = 0; k < verts.size(); ++k) {
+      const Vec3& p = mesh.positions[verts[k]];
+      if (!std::isnan(exact_of[k])) memo->distances.keep(p, exact_of[k]);
+      if (ray_of[k].normal != Vec3::Zero()) memo->rays.keep(p, ray_of[k]);
+    }
+    memo->distances.next_pass();
+    memo->rays.next_pass();
+  }
   return activity;
 }
 

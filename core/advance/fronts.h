@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/advance/boundary_index.h"
+#include "core/geometry/position_memo.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/surface_features.h"
 #include "core/mesh/tet_mesh.h"
@@ -43,10 +44,24 @@ Vec3 advance_direction(const TetMesh& mesh, const BoundaryIndex& boundary, const
 std::optional<Vec3> reflex_crease_destination(const Vec3& p, const SurfaceFeatures& features, const CreaseQuery& reflex,
                                               double reach, double depth);
 
+// What classify_activity asked T at each boundary vertex, kept for its next call: the exact distance,
+// and the ray along the normal with the normal it was cast along. Late in a run most of the
+// boundary sits still at T, and these queries were 6% of a long-tailed run (horse, l = 2%).
+struct ActivityMemo {
+  struct Ray {
+    Vec3 normal;
+    RayHit hit;
+  };
+  PositionMemo<double> distances;
+  PositionMemo<Ray> rays;
+};
+
 // Activity of every vertex (inactive for interior ones), by the thesis rule: active while D(v) > d,
-// else confirmed inactive only if the ray along the normal reaches T within d.
+// else confirmed inactive only if the ray along the normal reaches T within d. With a memo, a vertex
+// where one was at the last call reuses its answers (the same queries give the same answers).
 std::vector<VertexActivity> classify_activity(const TetMesh& mesh, const BoundaryIndex& boundary,
-                                              const TargetQueries& target, const ActivityOptions& options);
+                                              const TargetQueries& target, const ActivityOptions& options,
+                                              ActivityMemo* memo = nullptr);
 
 // Connected components of active boundary vertices over boundary edges (flood fill). Each front lists
 // its vertices in breadth-first order from its smallest vertex id; fronts are ordered by that id.

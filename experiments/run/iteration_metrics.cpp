@@ -7,12 +7,18 @@
 
 namespace advol {
 
-BoundaryDistance boundary_vertex_distance(const TetMesh& mesh, const ClosestPointQuery& closest) {
+BoundaryDistance BoundaryDistanceMeter::measure(const TetMesh& mesh) {
   const std::vector<char> on_boundary = mesh.boundary_vertex_flags();
   std::vector<int> verts;
   for (int v = 0; v < mesh.num_vertices(); ++v) if (on_boundary[v]) verts.push_back(v);
   std::vector<double> d(verts.size());
-  tbb::parallel_for(size_t(0), verts.size(), [&](size_t k) { d[k] = closest.closest(mesh.positions[verts[k]]).distance; });
+  tbb::parallel_for(size_t(0), verts.size(), [&](size_t k) {
+    const Vec3& p = mesh.positions[verts[k]];
+    const double* known = distances_.find(p);
+    d[k] = known ? *known : closest_.closest(p).distance;
+  });
+  for (size_t k = 0; k < verts.size(); ++k) distances_.keep(mesh.positions[verts[k]], d[k]);
+  distances_.next_pass();
   BoundaryDistance out;
   if (d.empty()) return out;
   out.max = *std::max_element(d.begin(), d.end());
@@ -24,9 +30,10 @@ nlohmann::json move_stats_json(const MoveStats& m) {
   return nlohmann::json{{"accepted", m.accepted}, {"bisected", m.bisected}, {"undone", m.undone}};
 }
 
-nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, const TargetFacts& target) {
+nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, const TargetFacts& target,
+                                 BoundaryDistanceMeter& boundary_distance) {
   const MeshQualityBrief q = mesh_quality_brief(mesh);
-  const BoundaryDistance dist = boundary_vertex_distance(mesh, target.closest);
+  const BoundaryDistance dist = boundary_distance.measure(mesh);
   return {
       {"iteration", r.iteration},
       {"elapsed_s", r.elapsed_seconds},

@@ -45,13 +45,13 @@ std::string stem_of(const std::string& path) {
 class RunObserver : public IterationObserver {
  public:
   RunObserver(const std::string& metrics_path, const TargetFacts& target, const MeshRunOptions& options)
-      : out_(metrics_path, std::ios::trunc), target_(target), options_(options) {
+      : out_(metrics_path, std::ios::trunc), target_(target), options_(options), boundary_distance_(target.closest) {
     if (!out_) throw file_error(metrics_path, "cannot open for writing");
   }
   // Rows of a retry carry "attempt" (1, 2, ...); the first attempt's rows have no such key.
   void begin_attempt(int attempt) { attempt_ = attempt; }
   bool on_iteration(const IterationReport& report, const TetMesh& mesh) override {
-    nlohmann::json row = iteration_metrics(report, mesh, target_);
+    nlohmann::json row = iteration_metrics(report, mesh, target_, boundary_distance_);
     if (attempt_ > 0) row["attempt"] = attempt_;
     out_ << row.dump() << '\n';
     out_.flush();
@@ -74,6 +74,7 @@ class RunObserver : public IterationObserver {
   std::ofstream out_;
   TargetFacts target_;
   MeshRunOptions options_;
+  BoundaryDistanceMeter boundary_distance_;
   nlohmann::json last_;
   int attempt_ = 0;
 };
