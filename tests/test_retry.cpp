@@ -34,6 +34,8 @@ TEST_CASE("a retry's patch merges into the config, and a patch naming another st
   const MeshConfig defaults = parse_mesh_config(default_mesh_config_json());
   REQUIRE(defaults.retry_on_stall.size() == 6);
   CHECK(defaults.coarse_factor == 4.0);
+  CHECK(defaults.retry_under_floors);
+  CHECK_FALSE(base.retry_under_floors);  // off where a config leaves it out
   // A stalled run is retried from 2 l, then from 2 l with absolute coarse lengths, then at l alone.
   const MeshConfig from_two = patched_mesh_config(defaults, defaults.retry_on_stall[0]);
   CHECK(from_two.coarse_factor == 2.0);
@@ -65,6 +67,28 @@ TEST_CASE("a converged attempt is kept over a stalled one, and of stalled ones t
   CHECK_FALSE(better_attempt(converged, converged));
 }
 
+TEST_CASE("a converged attempt under the floors is retried, and of converged ones the one least under them is kept", "[config]") {
+  AdvanceResult converged, stalled;
+  converged.converged = true;
+  stalled.left_away_from_target = 1;
+  const QualityFloors floors{0.2, 15.0};
+  const WorstTet fine{0.25, 18.0}, flat{0.15, 18.0}, flatter{0.1, 12.0}, sharp{0.25, 14.0};
+  CHECK(floor_shortfall(fine, floors) == 0);
+  CHECK(floor_shortfall(flat, floors) == Approx(0.25));
+  CHECK(floor_shortfall(flatter, floors) == Approx(0.5 + 0.2));
+  CHECK_FALSE(needs_retry(converged, fine, floors));
+  CHECK(needs_retry(converged, flat, floors));
+  CHECK(needs_retry(converged, sharp, floors));
+  CHECK_FALSE(needs_retry(converged, flatter, QualityFloors{}));  // no floors: converged is enough
+  CHECK(needs_retry(stalled, fine, floors));
+  CHECK(better_attempt(converged, fine, converged, flat, floors));
+  CHECK(better_attempt(converged, flat, converged, flatter, floors));
+  CHECK_FALSE(better_attempt(converged, flatter, converged, flat, floors));
+  CHECK_FALSE(better_attempt(converged, flat, converged, flat, floors));  // a tie keeps the earlier attempt
+  CHECK(better_attempt(converged, flatter, stalled, fine, floors));       // converged still beats stalled
+  CHECK_FALSE(better_attempt(stalled, fine, converged, flatter, floors));
+}
+
 TEST_CASE("a run whose first attempt stalls runs its retries and keeps the best, recorded in summary and metrics", "[mesh]") {
   // angel1 at l = 4% with pits left open (advance.ear_fill_pits false; with them filled it converges
   // at once since session 30): the first attempt stalls on this build (4 vertices away from T).
@@ -85,10 +109,13 @@ TEST_CASE("a run whose first attempt stalls runs its retries and keeps the best,
   CHECK(summary["stop_reason"] == attempts[kept]["stop_reason"]);
   CHECK(summary["iterations"] == attempts[kept]["iterations"]);
   CHECK((code == 0) == summary["converged"].get<bool>());
-  // Attempts stop at the first that converges, and only a stalled attempt is followed by another.
+  // Attempts stop at the first that converges with its worst tet above the floors, and only a
+  // stalled attempt or one under them is followed by another.
   for (size_t k = 0; k + 1 < attempts.size(); ++k) {
-    CHECK_FALSE(attempts[k]["converged"].get<bool>());
-    CHECK(attempts[k]["stop_reason"].get<std::string>().rfind("stalled", 0) == 0);
+    const bool under_floors = attempts[k]["min_scaled_jacobian"].get<double>() < 0.2 ||
+                              attempts[k]["min_dihedral_deg"].get<double>() < 15;
+    CHECK((attempts[k]["stop_reason"].get<std::string>().rfind("stalled", 0) == 0 ||
+           (attempts[k]["converged"].get<bool>() && under_floors)));
   }
   // Each attempt's rows are in the metrics: a retry's carry its number.
   std::ifstream metrics(dir.file("angel1.metrics.jsonl"));
@@ -161,4 +188,42 @@ TEST_CASE("a retry whose patch changes only coarse-loop options is skipped where
   REQUIRE(summary["attempts"].size() == 2);  // the first patch skipped, the second run
   CHECK(summary["attempts"][1]["patch"]["advance"]["speed_factor"] == 0.5);
   CHECK_FALSE(summary["coarse_to_fine"].get<bool>());
+}
+
+TEST_CASE("a run that converges under the floors is retried where retry_under_floors asks, and keeps the attempt least under them", "[mesh]") {
+  // The sphere at l = 8% with a dihedral floor of 36 degrees, which the end stages cannot lift the
+  // first attempt's worst tet to (it ends at about 31 on this build; the retry at l alone reaches
+  // 36.0): the first attempt converges under it. One retry patch (at l alone).
+  test::TempDir dir;
+  auto run = [&](const std::string& name, const std::string& retry_under_floors) {
+    const std::string out = dir.file(name + ".mesh");
+    REQUIRE(test::run_advol("mesh '" + test::mesh_path("sphere.obj") + "' -o '" + out +
+                                "' --set target_edge_length=0.08 --set advance.frozen_pull_min_dihedral=36"
+                                " --set 'retry_on_stall=[{\"advance\": {\"coarse_factor\": 1}}]'"
+                                " --set retry_under_floors=" + retry_under_floors + " --quiet",
+                            dir.file(name + ".log")) == 0);
+    return read_summary(dir.file(name + ".summary.json"));
+  };
+  const nlohmann::json once = run("once", "false");
+  CHECK(once["attempts"].size() == 1);
+  const nlohmann::json retried = run("retried", "true");
+  const nlohmann::json& attempts = retried["attempts"];
+  REQUIRE(attempts.size() == 2);
+  auto timeless = [](nlohmann::json attempt) {
+    attempt.erase("loop_seconds");
+    return attempt;
+  };
+  CHECK(timeless(attempts[0]) == timeless(once["attempts"][0]));  // the same first attempt
+  const QualityFloors floors{0.2, 36.0};
+  auto worst_of = [](const nlohmann::json& a) {
+    return WorstTet{a["min_scaled_jacobian"].get<double>(), a["min_dihedral_deg"].get<double>()};
+  };
+  CHECK(attempts[0]["converged"].get<bool>());
+  CHECK(floor_shortfall(worst_of(attempts[0]), floors) > 0);
+  CHECK(attempts[1]["converged"].get<bool>());
+  const int kept = retried["kept_attempt"].get<int>();
+  CHECK(kept == (floor_shortfall(worst_of(attempts[1]), floors) < floor_shortfall(worst_of(attempts[0]), floors) ? 1 : 0));
+  // The summary describes the kept attempt's mesh.
+  CHECK(retried["min_dihedral_deg"].get<double>() == attempts[kept]["min_dihedral_deg"].get<double>());
+  CHECK(retried["scaled_jacobian"]["min"].get<double>() == attempts[kept]["min_scaled_jacobian"].get<double>());
 }

@@ -110,6 +110,8 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
     c.retry_on_stall.push_back(patch);
   }
 
+  c.retry_under_floors = in.boolean("retry_under_floors", c.retry_under_floors);
+
   JsonOptions lim(in.object("limits"), "limits");
   c.max_iterations = lim.integer("max_iterations", c.max_iterations, 1, 1000000);
   c.timeout_seconds = lim.number("timeout_seconds", c.timeout_seconds, 0, 1e7);
@@ -191,6 +193,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"limits", {{"max_iterations", max_iterations}, {"timeout_seconds", timeout_seconds},
                   {"max_tets", max_tets}, {"threads", threads}}},
       {"retry_on_stall", retry_on_stall},
+      {"retry_under_floors", retry_under_floors},
   };
 }
 

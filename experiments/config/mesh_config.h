@@ -71,6 +71,10 @@ struct MeshConfig {
   // converges. Why: where the front stalls depends chaotically on every setting (each variant stalls
   // on a different ~15% of the models), so a second path usually gets through. Empty: no retry.
   std::vector<nlohmann::json> retry_on_stall;
+  // Also retried with those patches: a run that converges with its worst tet under the end stages'
+  // floors (advance.frozen_pull_min_sj and frozen_pull_min_dihedral); of the converged attempts the
+  // one least under them is kept (experiments/run/retry_policy.h).
+  bool retry_under_floors = false;
   // The config with every default filled in, as written beside the output.
   nlohmann::json resolved() const;
 };

@@ -86,10 +86,16 @@ nlohmann::json coarse_flags(const MeshConfig& ran) {
           {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}};
 }
 
+WorstTet worst_tet_of(const TetMesh& mesh) {
+  const MeshQualityBrief q = mesh_quality_brief(mesh);
+  return {q.min_sj, q.min_dihedral_deg};
+}
+
 // One attempt of the loop, for the summary: the patch it ran with, coarse_flags, and how it ended.
-nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, const AdvanceResult& r) {
+nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, const AdvanceResult& r, const WorstTet& worst) {
   nlohmann::json j = {{"patch", patch}, {"converged", r.converged}, {"stop_reason", r.stop_reason},
-                      {"iterations", r.iterations}, {"loop_seconds", r.seconds}};
+                      {"iterations", r.iterations}, {"loop_seconds", r.seconds},
+                      {"min_scaled_jacobian", worst.scaled_jacobian}, {"min_dihedral_deg", worst.dihedral_deg}};
   j.update(coarse_flags(ran));
   return j;
 }
@@ -280,8 +286,11 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
         std::to_string(thin_fraction_at(first, first.coarse_factor)) + " of T's volume: coarse to fine from " +
         nlohmann::json(first.coarse_factor).dump() + " x l, not " + nlohmann::json(config.coarse_factor).dump());
   AdvanceResult result = run_attempt(first, config.timeout_seconds);
+  WorstTet worst = worst_tet_of(result.mesh);
   nlohmann::json attempts = nlohmann::json::array();
-  attempts.push_back(attempt_json(nlohmann::json::object(), first, result));
+  attempts.push_back(attempt_json(nlohmann::json::object(), first, result, worst));
+  const QualityFloors floors = config.retry_under_floors ? QualityFloors{config.frozen_pull_min_sj, config.frozen_pull_min_dihedral}
+                                                         : QualityFloors{};
   // Attempts are deterministic: a retry that would run an attempt already run (the default's first
   // retry, at l alone, where the first attempt was not coarse to fine) is skipped.
   auto attempt_key = [](const MeshConfig& c) {
@@ -297,7 +306,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   std::vector<nlohmann::json> tried = {attempt_key(first)};
   int kept = 0;
   MeshConfig kept_variant = first;
-  for (size_t k = 0; k < config.retry_on_stall.size() && is_stalled(result); ++k) {
+  for (size_t k = 0; k < config.retry_on_stall.size() && needs_retry(result, worst, floors); ++k) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (config.timeout_seconds > 0 && elapsed >= config.timeout_seconds) break;  // the limit is the whole run's
     const nlohmann::json& patch = config.retry_on_stall[k];
@@ -305,12 +314,18 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     if (std::find(tried.begin(), tried.end(), attempt_key(variant)) != tried.end()) continue;
     tried.push_back(attempt_key(variant));
     const int attempt = static_cast<int>(attempts.size());
-    say("advol mesh: stalled (" + result.stop_reason + "); retry " + std::to_string(attempt) + " from the start with " + patch.dump());
+    const std::string why = result.converged ? "converged with its worst tet under the floors (scaled Jacobian " +
+                                                   std::to_string(worst.scaled_jacobian) + ", dihedral " +
+                                                   std::to_string(worst.dihedral_deg) + " degrees)"
+                                             : "stalled (" + result.stop_reason + ")";
+    say("advol mesh: " + why + "; retry " + std::to_string(attempt) + " from the start with " + patch.dump());
     observer.begin_attempt(attempt);
     AdvanceResult retry = run_attempt(variant, config.timeout_seconds > 0 ? config.timeout_seconds - elapsed : 0.0);
-    attempts.push_back(attempt_json(patch, variant, retry));
-    if (better_attempt(retry, result)) {
+    const WorstTet retry_worst = worst_tet_of(retry.mesh);
+    attempts.push_back(attempt_json(patch, variant, retry, retry_worst));
+    if (better_attempt(retry, retry_worst, result, worst, floors)) {
       result = std::move(retry);
+      worst = retry_worst;
       kept = attempt;
       kept_variant = variant;
     }
