@@ -226,4 +226,5 @@ TEST_CASE("a run that converges under the floors is retried where retry_under_fl
   // The summary describes the kept attempt's mesh.
   CHECK(retried["min_dihedral_deg"].get<double>() == attempts[kept]["min_dihedral_deg"].get<double>());
   CHECK(retried["scaled_jacobian"]["min"].get<double>() == attempts[kept]["min_scaled_jacobian"].get<double>());
+  CHECK(retried["scaled_jacobian"]["mean"].get<double>() == attempts[kept]["mean_scaled_jacobian"].get<double>());
 }

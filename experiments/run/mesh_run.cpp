@@ -86,16 +86,15 @@ nlohmann::json coarse_flags(const MeshConfig& ran) {
           {"coarse_subdivision", ran.coarse_factor > 1 && ran.coarse_subdivision}};
 }
 
-WorstTet worst_tet_of(const TetMesh& mesh) {
-  const MeshQualityBrief q = mesh_quality_brief(mesh);
-  return {q.min_sj, q.min_dihedral_deg};
-}
+WorstTet worst_tet_of(const MeshQualityBrief& q) { return {q.min_sj, q.min_dihedral_deg}; }
 
 // One attempt of the loop, for the summary: the patch it ran with, coarse_flags, and how it ended.
-nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, const AdvanceResult& r, const WorstTet& worst) {
+nlohmann::json attempt_json(const nlohmann::json& patch, const MeshConfig& ran, const AdvanceResult& r,
+                            const MeshQualityBrief& q) {
   nlohmann::json j = {{"patch", patch}, {"converged", r.converged}, {"stop_reason", r.stop_reason},
                       {"iterations", r.iterations}, {"loop_seconds", r.seconds},
-                      {"min_scaled_jacobian", worst.scaled_jacobian}, {"min_dihedral_deg", worst.dihedral_deg}};
+                      {"min_scaled_jacobian", q.min_sj}, {"mean_scaled_jacobian", q.mean_sj},
+                      {"min_dihedral_deg", q.min_dihedral_deg}};
   j.update(coarse_flags(ran));
   return j;
 }
@@ -286,9 +285,10 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
         std::to_string(thin_fraction_at(first, first.coarse_factor)) + " of T's volume: coarse to fine from " +
         nlohmann::json(first.coarse_factor).dump() + " x l, not " + nlohmann::json(config.coarse_factor).dump());
   AdvanceResult result = run_attempt(first, config.timeout_seconds);
-  WorstTet worst = worst_tet_of(result.mesh);
+  const MeshQualityBrief first_quality = mesh_quality_brief(result.mesh);
+  WorstTet worst = worst_tet_of(first_quality);
   nlohmann::json attempts = nlohmann::json::array();
-  attempts.push_back(attempt_json(nlohmann::json::object(), first, result, worst));
+  attempts.push_back(attempt_json(nlohmann::json::object(), first, result, first_quality));
   const QualityFloors floors = config.retry_under_floors ? QualityFloors{config.frozen_pull_min_sj, config.frozen_pull_min_dihedral}
                                                          : QualityFloors{};
   // Attempts are deterministic: a retry that would run an attempt already run (the default's first
@@ -321,8 +321,9 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     say("advol mesh: " + why + "; retry " + std::to_string(attempt) + " from the start with " + patch.dump());
     observer.begin_attempt(attempt);
     AdvanceResult retry = run_attempt(variant, config.timeout_seconds > 0 ? config.timeout_seconds - elapsed : 0.0);
-    const WorstTet retry_worst = worst_tet_of(retry.mesh);
-    attempts.push_back(attempt_json(patch, variant, retry, retry_worst));
+    const MeshQualityBrief retry_quality = mesh_quality_brief(retry.mesh);
+    const WorstTet retry_worst = worst_tet_of(retry_quality);
+    attempts.push_back(attempt_json(patch, variant, retry, retry_quality));
     if (better_attempt(retry, retry_worst, result, worst, floors)) {
       result = std::move(retry);
       worst = retry_worst;
