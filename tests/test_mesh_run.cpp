@@ -291,15 +291,17 @@ TEST_CASE("coarse to fine on foot: lengths scaled from l subdivide onto l, absol
     REQUIRE((code == 0 || code == 3));
     return read_json(dir.file("m.summary.json"));
   };
-  const auto scaled = summary_of("");
+  const auto scaled = summary_of("--set advance.coarse_factor=2");
   CHECK(scaled["coarse_to_fine"].get<bool>());
   CHECK(scaled["coarse_factor"].get<double>() == 2.0);
-  // From 4 l too: the toes are thinner than 4 l, so the sizing for 2 l refines more than 10% of T
-  // and the loop starts at 2 l.
-  CHECK(summary_of("--set advance.coarse_factor=4")["coarse_factor"].get<double>() == 2.0);
+  // From 4 l (the default): the toes are thinner than 4 l, so the sizing for 2 l refines about 12%
+  // of T: under the default's 25% the loop starts at 4 l, over a 10% gate at 2 l.
+  CHECK(summary_of("")["coarse_factor"].get<double>() == 4.0);
+  CHECK(summary_of("--set advance.coarse_start_max_thin_fraction=0.1")["coarse_factor"].get<double>() == 2.0);
   CHECK(scaled["coarse_thin_volume_fraction"].get<double>() <= scaled["thin_volume_fraction"].get<double>() + 0.02);
   CHECK(scaled["coarse_subdivision"].get<bool>());
-  const auto absolute = summary_of("--set advance.coarse_lengths_scaled=false --set advance.coarse_subdivision_max_thin_fraction=0.02");
+  const auto absolute = summary_of("--set advance.coarse_factor=2 --set advance.coarse_lengths_scaled=false"
+                                   " --set advance.coarse_subdivision_max_thin_fraction=0.02");
   CHECK(absolute["coarse_to_fine"].get<bool>());
   CHECK(absolute["coarse_thin_volume_fraction"].get<double>() > 0.02);
   CHECK_FALSE(absolute["coarse_subdivision"].get<bool>());

@@ -57,6 +57,8 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.max_step_local = adv.number("max_step_local", c.max_step_local, 0.0, 10.0);
   c.coarse_factor = adv.number("coarse_factor", c.coarse_factor, 1.0, 8.0);
   c.coarse_max_thin_fraction = adv.number("coarse_max_thin_fraction", c.coarse_max_thin_fraction, 0.0, 1.0);
+  c.coarse_start_max_thin_fraction =
+      adv.number("coarse_start_max_thin_fraction", c.coarse_start_max_thin_fraction, 0.0, 1.0);
   c.coarse_lengths_scaled = adv.boolean("coarse_lengths_scaled", c.coarse_lengths_scaled);
   c.coarse_subdivision = adv.boolean("coarse_subdivision", c.coarse_subdivision);
   c.coarse_subdivision_max_thin_fraction =
@@ -163,6 +165,7 @@ nlohmann::json MeshConfig::resolved() const {
       {"sizing", resolved_sizing_spec(sizing)},
       {"advance", {{"speed_factor", speed_factor}, {"max_step", max_step}, {"max_step_local", max_step_local},
                    {"coarse_factor", coarse_factor}, {"coarse_max_thin_fraction", coarse_max_thin_fraction},
+                   {"coarse_start_max_thin_fraction", coarse_start_max_thin_fraction},
                    {"coarse_lengths_scaled", coarse_lengths_scaled},
                    {"coarse_subdivision", coarse_subdivision},
                    {"coarse_subdivision_max_thin_fraction", coarse_subdivision_max_thin_fraction},

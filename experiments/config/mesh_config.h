@@ -23,6 +23,7 @@ struct MeshConfig {
   double max_step_local = 0;    // ... and at most this fraction of the local boundary edge length (0: off)
   double coarse_factor = 1;     // the loop runs at this x l, then M is refined to l (1: off, thesis)
   double coarse_max_thin_fraction = 1;  // ... unless the sizing refines more of T's volume than this
+  double coarse_start_max_thin_fraction = 1;  // above 2 l, only where the sizing for k l / 2 refines at most this of T (else k / 2)
   bool coarse_lengths_scaled = false;   // the coarse loop's lengths are k times those at l (else the same where below k l)
   bool coarse_subdivision = false;      // at the switch to l, halve every edge by red subdivision first ...
   double coarse_subdivision_max_thin_fraction = 1;  // ... unless the coarse sizing refines more of T than this

@@ -245,16 +245,17 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   // thinner than 2 k l, halving their edges overshoots l and the collapses that follow leave flat
   // tets (l = 2%: foot, frog, femur, buste at 12-58% of T: min SJ 0.08-0.17 against 0.21-0.26 without;
   // moai at 5%: 0.19 and 14.6 degrees). Scaled coarse lengths halve onto l everywhere: no gate needed.
-  // A loop that would start above 2 l starts at k l only where T is thick at k l / 2 too (the sizing
-  // for that length refines at most the same fraction of T), else one level finer: from 4 l the
-  // front cannot enter parts that are thin at 2 l, and what it leaves there costs more than the
-  // cheaper coarse loop saves (l = 2%, from 4 l everywhere: femur's mean SJ 0.723 -> 0.718, hand_olivier's
-  // min SJ 0.218 -> 0.145, devil and fandisk retried; where T is thick at 4% of the diagonal, mean
-  // SJ 0.741-0.746 -> 0.756-0.768 on six models).
+  // A loop that would start above 2 l starts at k l only where T is mostly thick at k l / 2 too (the
+  // sizing for that length refines at most coarse_start_max_thin_fraction of T), else one level
+  // finer: from 4 l the front cannot enter parts that are thin at 2 l, and what it leaves there
+  // costs more than the cheaper coarse loop saves (l = 2%, from 4 l everywhere: femur's mean SJ
+  // 0.723 -> 0.718, hand_olivier's min SJ 0.218 -> 0.145, devil and fandisk retried: the sizing for
+  // 2 l refines 38-100% of those; where it refines at most 20% of T, mean SJ 0.731-0.746 ->
+  // 0.735-0.768 on ten models, 0.75 or more on nine).
   auto effective = [&](MeshConfig variant) {
     if (thin_fraction > variant.coarse_max_thin_fraction) variant.coarse_factor = 1;
     while (variant.coarse_factor > 2 &&
-           thin_fraction_at(variant, variant.coarse_factor / 2) > variant.coarse_max_thin_fraction)
+           thin_fraction_at(variant, variant.coarse_factor / 2) > variant.coarse_start_max_thin_fraction)
       variant.coarse_factor /= 2;
     if (coarse_sizing_of(variant).thin_fraction > variant.coarse_subdivision_max_thin_fraction)
       variant.coarse_subdivision = false;
@@ -298,7 +299,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
     key.erase("retry_on_stall");  // a retry does not retry again (patched_mesh_config)
     // effective() has folded the gates into coarse_factor and coarse_subdivision, and a loop at l
     // alone reads none of the coarse loop's options.
-    for (const char* gate : {"coarse_max_thin_fraction", "coarse_subdivision_max_thin_fraction"}) key["advance"].erase(gate);
+    for (const char* gate : {"coarse_max_thin_fraction", "coarse_start_max_thin_fraction", "coarse_subdivision_max_thin_fraction"}) key["advance"].erase(gate);
     if (c.coarse_factor <= 1)
       for (const char* coarse_only : {"coarse_lengths_scaled", "coarse_subdivision"}) key["advance"].erase(coarse_only);
     return key;
