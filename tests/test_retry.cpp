@@ -1,5 +1,6 @@
-// Retrying a stalled run (MeshConfig::retry_on_stall): the patched configs, which attempt is kept,
-// and an end-to-end run whose first attempt stalls.
+// Retrying a stalled run (MeshConfig::retry_on_stall) or one under the floors (retry_under_floors):
+// the patched configs, which attempt is kept, and end-to-end runs whose first attempt stalls or
+// converges under the floors.
 #include <catch2/catch.hpp>
 
 #include <fstream>

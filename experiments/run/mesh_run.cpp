@@ -293,7 +293,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
   const QualityFloors floors = config.retry_under_floors ? QualityFloors{config.frozen_pull_min_sj, config.frozen_pull_min_dihedral}
                                                          : QualityFloors{};
   // Attempts are deterministic: a retry that would run an attempt already run (the default's first
-  // retry, at l alone, where the first attempt was not coarse to fine) is skipped.
+  // retry, from 2 l, where the first attempt started there already) is skipped.
   auto attempt_key = [](const MeshConfig& c) {
     nlohmann::json key = c.resolved();
     key.erase("retry_on_stall");  // a retry does not retry again (patched_mesh_config)
