@@ -635,8 +635,9 @@ TEST_CASE("walk_edge_ring finds an edge's ring by walking neighbours: edge_ring'
   const EdgeRing canonical = edge_ring(closed, 0, 1);
   REQUIRE(canonical.ok);
   REQUIRE(canonical.closed);
+  EdgeRing w;  // one buffer for every walk, as the flips reuse it: each walk starts afresh
   for (int t = 0; t < closed.tet_slots(); ++t) {
-    const EdgeRing w = walk_edge_ring(closed, t, 0, 1, 10);
+    walk_edge_ring(closed, t, 0, 1, 10, w);
     CHECK(w.closed);
     REQUIRE(w.tets.size() == 4);
     CHECK(w.tets.front() == t);
@@ -646,10 +647,15 @@ TEST_CASE("walk_edge_ring finds an edge's ring by walking neighbours: edge_ring'
       CHECK(w.tets[k] == canonical.tets[(at + k) % 4]);
       CHECK(w.ring[k] == canonical.ring[(at + k) % 4]);
     }
-    CHECK_FALSE(walk_edge_ring(closed, t, 0, 1, 3).closed);  // more tets than the limit
+    EdgeRing limited;
+    walk_edge_ring(closed, t, 0, 1, 3, limited);
+    CHECK_FALSE(limited.closed);  // more tets than the limit
   }
   const Tet& first = closed.tets[0];
   int a = -1, b = -1;  // a boundary edge of the first tet: the ring vertices it holds
   for (int u : first) if (u != 0 && u != 1) (a < 0 ? a : b) = u;
-  CHECK_FALSE(walk_edge_ring(closed, 0, a, b, 10).closed);
+  walk_edge_ring(closed, 0, a, b, 10, w);  // after a closed ring in the same buffer
+  CHECK_FALSE(w.closed);
+  CHECK_FALSE(w.ok);
+  CHECK(w.tets.size() < 4);
 }

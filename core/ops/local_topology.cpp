@@ -40,8 +40,10 @@ bool face_exists(const TetMesh& mesh, int a, int b, int c) {
   return false;
 }
 
-EdgeRing walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit) {
-  EdgeRing r;
+void walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit, EdgeRing& r) {
+  r.ok = r.closed = false;
+  r.tets.clear();
+  r.ring.clear();
   int current = t;
   while (true) {
     // The directed link edge from -> to with (a, b, from, to) keeping the tet's orientation, as in
@@ -52,14 +54,13 @@ EdgeRing walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit) {
     if (!is_even({ia, ib, rest[0], rest[1]})) std::swap(rest[0], rest[1]);
     r.tets.push_back(current);
     r.ring.push_back(mesh.tets[current][rest[0]]);
-    if (static_cast<int>(r.tets.size()) > limit) return r;
+    if (static_cast<int>(r.tets.size()) > limit) return;
     const int next = mesh.neighbours[current][rest[0]];
-    if (next == kNoTet) return r;
+    if (next == kNoTet) return;
     if (next == t) break;
     current = next;
   }
   r.ok = r.closed = true;
-  return r;
 }
 
 EdgeRing edge_ring(const TetMesh& mesh, int a, int b) {

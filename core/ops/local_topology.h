@@ -24,8 +24,10 @@ EdgeRing edge_ring(const TetMesh& mesh, int a, int b);
 // searching a's star: the same cycle, in the same direction, as edge_ring's, but starting at t
 // (edge_ring starts where the star search first meets the edge). ok and closed only if the walk
 // comes back to t within `limit` tets (it stops there, or at the boundary); no manifold check. A
-// cheap filter before edge_ring for callers that need only small closed rings.
-EdgeRing walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit);
+// cheap filter before edge_ring for callers that need only small closed rings. Writes into `out`
+// (cleared first) so that a caller trying many edges reuses its buffers: allocating two vectors per
+// walk was a tenth of the quality flips' time.
+void walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit, EdgeRing& out);
 
 // Mean length of the edges from v to the other vertices of its star's tets (each counted once per
 // tet): the local size that scales a vertex's trial steps.

@@ -157,7 +157,7 @@ struct FlipTry {
 };
 
 // Tries the flips around tet t; returns the first one applied.
-FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipStats& s) {
+FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFlipStats& s, EdgeRing& walked) {
   FlipTry out;
   // Keeps a flip's result: true when it was applied (the caller stops there).
   auto took = [&out](OpResult r) {
@@ -169,7 +169,7 @@ FlipTry improve_around(TetMesh& m, int t, const QualityFlipOptions& o, QualityFl
   for (const auto& e : kTetEdge) {
     const int a = v[e[0]], b = v[e[1]];
     const int largest = o.edge_removal ? kMaxRemovalRing : 4;  // only closed rings of 3 to `largest` tets flip here
-    const EdgeRing walked = walk_edge_ring(m, t, a, b, largest);
+    walk_edge_ring(m, t, a, b, largest, walked);
     if (!walked.closed || walked.tets.size() < 3) continue;
     if (!flip_may_gain(m, a, b, walked, o)) continue;
     const EdgeRing r = edge_ring(m, a, b);
@@ -243,6 +243,7 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o, Qu
       }
     }
   }
+  EdgeRing walked;  // improve_around's scratch ring, reused for every edge it tries
   for (int pass = 0; pass < o.max_passes; ++pass) {
     ++s.passes;
     const long long before = s.total();
@@ -254,7 +255,7 @@ QualityFlipStats improve_by_flips(TetMesh& mesh, const QualityFlipOptions& o, Qu
       if (!mesh.alive(t) || !shape_below(mesh, t, o.threshold)) continue;
       if (clock.untouched_since(mesh.tets[t], failed_at[t])) continue;  // nothing around it changed
       const std::uint64_t when = clock.now();
-      const FlipTry f = improve_around(mesh, t, o, s);
+      const FlipTry f = improve_around(mesh, t, o, s, walked);
       if (f.applied) clock.touch(mesh, f.applied.new_tets);
       failed_at[t] = f.applied || f.refused ? TouchClock::kNever : when;
     }
