@@ -321,11 +321,37 @@ TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", 
     const NeedleCollapseStats s = collapse_boundary_needles(m, guard, unit_sphere, {20.0, 0.2});
     CHECK(s.needles > 0);
     CHECK(s.collapsed >= 1);
+    BoundaryIndex fresh;  // the index is rebuilt lazily inside; on return it is M's boundary
+    fresh.build(m, 0.5);
+    REQUIRE(guard.boundary().num_faces() == fresh.num_faces());
+    for (int f = 0; f < fresh.num_faces(); ++f) CHECK(guard.boundary().face(f) == fresh.face(f));
     m.compact();
     REQUIRE(m.check_invariants().ok);
     CHECK(m.total_volume() == Approx(volume).epsilon(0.05));  // one boundary vertex fewer, nearly the same ball
     CHECK(mesh_quality(m).inverted == 0);
     CHECK(mesh_quality(m).scaled_jacobian.min > worst_before);
+    const TriMesh b = m.boundary_surface();
+    CHECK(find_self_intersections(b.vertices, b.faces, std::vector<char>(b.faces.size(), 1), 1).pairs == 0);
+  }
+  SECTION("needles near each other and far apart in one call: each judged on the boundary as it is") {
+    // Three more vertices slid towards a neighbour: one beside v (its collapse meets v's), two elsewhere.
+    std::vector<int> slid = {v};
+    for (int w : guard.boundary().boundary_vertices()) {
+      if (slid.size() == 4) break;
+      const bool beside = std::find(slid.begin(), slid.end(), w) == slid.end() &&
+                          (slid.size() == 1 ? (m.positions[w] - m.positions[v]).norm() < 0.9
+                                            : (m.positions[w] - m.positions[v]).norm() > 1.2);
+      if (!beside) continue;
+      const int n = guard.boundary().boundary_neighbours(w).back();
+      if (guard.move(w, m.positions[w] + 0.85 * (m.positions[n] - m.positions[w]), TargetCheck::kNone) != MoveOutcome::kUndone)
+        slid.push_back(w);
+    }
+    REQUIRE(slid.size() == 4);
+    const NeedleCollapseStats s = collapse_boundary_needles(m, guard, unit_sphere, {20.0, 0.2});
+    CHECK(s.collapsed >= 3);
+    m.compact();
+    REQUIRE(m.check_invariants().ok);
+    CHECK(mesh_quality(m).inverted == 0);
     const TriMesh b = m.boundary_surface();
     CHECK(find_self_intersections(b.vertices, b.faces, std::vector<char>(b.faces.size(), 1), 1).pairs == 0);
   }

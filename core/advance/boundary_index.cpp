@@ -20,11 +20,15 @@ void BoundaryIndex::build(const TetMesh& mesh, double cell_size) {
   boundary_vertices_.clear();
   for (int v = 0; v < nv; ++v) if (umbrella_size(v) > 0) boundary_vertices_.push_back(v);
 
-  grid_.clear();
+  // Between builds the boundary moves by a fraction of a cell, so most cells come back: their lists
+  // are emptied, not freed, and refilled in face order (as a fresh grid would be); cells left empty
+  // are dropped. Allocating every list anew was a third of a build.
+  for (auto& cell : grid_) cell.second.clear();
   face_cells_.assign(faces_.size(), CellRange{});
   stamp_.assign(faces_.size(), 0);
   current_stamp_ = 0;
   for (int f = 0; f < num_faces(); ++f) insert_face(f, face_box(mesh, f));
+  for (auto it = grid_.begin(); it != grid_.end();) it = it->second.empty() ? grid_.erase(it) : std::next(it);
 }
 
 std::vector<int> BoundaryIndex::boundary_neighbours(int v) const {

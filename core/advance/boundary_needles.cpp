@@ -50,9 +50,32 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
   NeedleCollapseStats stats;
   const std::vector<Needle> needles = find_needles(mesh, guard.boundary(), options.max_angle_deg);
   stats.needles = static_cast<long long>(needles.size());
+  // The guard's index is rebuilt lazily: a collapse changes only the boundary faces around `remove`,
+  // all inside the box of its old umbrella (no vertex moves). A later candidate whose ends and
+  // umbrella lie clear of every such box gets, from the index as it was, the same umbrellas and the
+  // same clash verdicts as from a fresh one (disjoint closed boxes hold no touching triangles), so
+  // the index is rebuilt only before a candidate that meets a changed box, and once at the end: the
+  // same collapses as a rebuild after each, which cost a twentieth of a thin model's run.
+  std::vector<Box3> changed;
+  auto refresh_if_meets = [&](const Box3& box) {
+    if (std::none_of(changed.begin(), changed.end(), [&](const Box3& c) { return c.overlaps(box); })) return;
+    guard.rebuild();
+    changed.clear();
+  };
+  auto umbrella_box = [&](int v) {
+    Box3 box;
+    const BoundaryIndex& boundary = guard.boundary();
+    for (const int* f = boundary.umbrella_begin(v); f != boundary.umbrella_end(v); ++f)
+      for (int u : boundary.face(*f)) box.extend(mesh.positions[u]);
+    return box;
+  };
   for (const Needle& n : needles) {
     // An earlier collapse may have removed an end or the edge.
     if (mesh.vertex_tet[n.a] == kNoTet || mesh.vertex_tet[n.b] == kNoTet || !edge_exists(mesh, n.a, n.b)) continue;
+    Box3 ends;
+    ends.extend(mesh.positions[n.a]);
+    ends.extend(mesh.positions[n.b]);
+    refresh_if_meets(ends);  // a vertex whose umbrella changed lies in a changed box
     const BoundaryIndex& boundary = guard.boundary();
     if (!boundary.is_boundary_vertex(n.a) || !boundary.is_boundary_vertex(n.b)) continue;
 
@@ -76,7 +99,9 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     if (keep < 0) { ++(any_feasible ? stats.refused_quality : stats.refused_topology); continue; }
 
     // The boundary faces of `remove` are replaced by the same faces with `keep` in its place; the
-    // ones that contained both ends vanish.
+    // ones that contained both ends vanish. Every new face lies in the box of the old ones.
+    const Box3 footprint = umbrella_box(remove);
+    refresh_if_meets(footprint);
     std::vector<int> removed(boundary.umbrella_begin(remove), boundary.umbrella_end(remove));
     auto centroid_distance = [&](const Tri& t) {
       return target.closest((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0).distance;
@@ -92,8 +117,9 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     if (!guard.replacement_keeps_boundary_embedded(removed, added)) { ++stats.refused_intersection; continue; }
     if (!apply_edge_collapse(mesh, best)) { ++stats.refused_topology; continue; }
     ++stats.collapsed;
-    guard.rebuild();
+    changed.push_back(footprint);
   }
+  if (!changed.empty()) guard.rebuild();
   return stats;
 }
 

@@ -12,7 +12,8 @@
 // the farthest centroid of the faces it replaces (the boundary keeps following T); and the new faces
 // keep M's boundary free of self-intersections (the move guard's exact tests). Crossing T by a chord is allowed, as for the final projection: the kept vertex is on T.
 //
-// Deterministic: candidates by (smallest angle, sorted ids); the guard is rebuilt after each collapse.
+// Deterministic: candidates by (smallest angle, sorted ids); each is judged on the boundary as the
+// collapses before it left it (the guard's index is rebuilt where they changed it, and on return).
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
