@@ -26,7 +26,7 @@ EdgeRing edge_ring(const TetMesh& mesh, int a, int b);
 // comes back to t within `limit` tets (it stops there, or at the boundary); no manifold check. A
 // cheap filter before edge_ring for callers that need only small closed rings. Writes into `out`
 // (cleared first) so that a caller trying many edges reuses its buffers: allocating two vectors per
-// walk was a tenth of the quality flips' time.
+// walk was a fifth of the quality flips' time (table8, l = 2%).
 void walk_edge_ring(const TetMesh& mesh, int t, int a, int b, int limit, EdgeRing& out);
 
 // Mean length of the edges from v to the other vertices of its star's tets (each counted once per
