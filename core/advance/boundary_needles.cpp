@@ -58,15 +58,14 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
   // same collapses as a rebuild after each, which cost a twentieth of a thin model's run.
   std::vector<Box3> changed;
   auto refresh_if_meets = [&](const Box3& box) {
-    if (std::none_of(changed.begin(), changed.end(), [&](const Box3& c) { return c.overlaps(box); })) return;
+    if (!overlaps_any(changed, box)) return;
     guard.rebuild();
     changed.clear();
   };
   auto umbrella_box = [&](int v) {
     Box3 box;
     const BoundaryIndex& boundary = guard.boundary();
-    for (const int* f = boundary.umbrella_begin(v); f != boundary.umbrella_end(v); ++f)
-      for (int u : boundary.face(*f)) box.extend(mesh.positions[u]);
+    for (const int* f = boundary.umbrella_begin(v); f != boundary.umbrella_end(v); ++f) box.extend(boundary.face_box(mesh, *f));
     return box;
   };
   for (const Needle& n : needles) {

@@ -101,10 +101,6 @@ Box3 box_of(const TetMesh& mesh, const std::vector<int>& tets) {
   return box;
 }
 
-bool overlaps_any(const std::vector<Box3>& boxes, const Box3& box) {
-  return std::any_of(boxes.begin(), boxes.end(), [&](const Box3& c) { return c.overlaps(box); });
-}
-
 enum class Merge { kMerged, kRefused, kDeferred };
 
 // Merges the fold of a flat ear (see the header): the ear tet goes in, its edge pq is collapsed, and

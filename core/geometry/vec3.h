@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>  // cross products
 #include <limits>
 #include <array>
+#include <vector>
 
 namespace advol {
 
@@ -22,5 +23,12 @@ struct Box3 {
   double diagonal() const { return empty() ? 0.0 : (hi - lo).norm(); }
   Box3 inflated(double r) const { Box3 b; b.lo = lo.array() - r; b.hi = hi.array() + r; return b; }
 };
+
+// Whether `box` overlaps any of `boxes` (the regions a pass of local changes has touched so far).
+inline bool overlaps_any(const std::vector<Box3>& boxes, const Box3& box) {
+  for (const Box3& b : boxes)
+    if (b.overlaps(box)) return true;
+  return false;
+}
 
 }  // namespace advol
