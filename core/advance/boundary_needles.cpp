@@ -6,6 +6,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/advance/lazy_index_rebuild.h"
 #include "core/ops/edge_collapse.h"
 #include "core/ops/local_topology.h"
 #include "core/quality/mesh_quality.h"
@@ -19,12 +20,6 @@ struct Needle {
   bool operator<(const Needle& o) const { return std::tie(angle_deg, a, b) < std::tie(o.angle_deg, o.a, o.b); }
 };
 
-double angle_deg(const Vec3& at, const Vec3& p, const Vec3& q) {
-  const Vec3 u = p - at, w = q - at;
-  const double c = u.dot(w) / std::max(u.norm() * w.norm(), 1e-300);
-  return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
-}
-
 std::vector<Needle> find_needles(const TetMesh& mesh, const BoundaryIndex& boundary, double max_angle_deg) {
   std::vector<Needle> needles;
   for (int f = 0; f < boundary.num_faces(); ++f) {
@@ -32,7 +27,7 @@ std::vector<Needle> find_needles(const TetMesh& mesh, const BoundaryIndex& bound
     double smallest = 180;
     int opposite = 0;  // the smallest angle is opposite the shortest edge
     for (int k = 0; k < 3; ++k) {
-      const double a = angle_deg(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]], mesh.positions[t[(k + 2) % 3]]);
+      const double a = angle_at_deg(mesh.positions[t[k]], mesh.positions[t[(k + 1) % 3]], mesh.positions[t[(k + 2) % 3]]);
       if (a < smallest) { smallest = a; opposite = k; }
     }
     if (smallest >= max_angle_deg) continue;
@@ -50,18 +45,7 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
   NeedleCollapseStats stats;
   const std::vector<Needle> needles = find_needles(mesh, guard.boundary(), options.max_angle_deg);
   stats.needles = static_cast<long long>(needles.size());
-  // The guard's index is rebuilt lazily: a collapse changes only the boundary faces around `remove`,
-  // all inside the box of its old umbrella (no vertex moves). A later candidate whose ends and
-  // umbrella lie clear of every such box gets, from the index as it was, the same umbrellas and the
-  // same clash verdicts as from a fresh one (disjoint closed boxes hold no touching triangles), so
-  // the index is rebuilt only before a candidate that meets a changed box, and once at the end: the
-  // same collapses as a rebuild after each, which cost a twentieth of a thin model's run.
-  std::vector<Box3> changed;
-  auto refresh_if_meets = [&](const Box3& box) {
-    if (!overlaps_any(changed, box)) return;
-    guard.rebuild();
-    changed.clear();
-  };
+  LazyIndexRebuild index(guard);  // a collapse's faces all lie in the box of its old umbrella
   auto umbrella_box = [&](int v) {
     Box3 box;
     const BoundaryIndex& boundary = guard.boundary();
@@ -74,7 +58,7 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     Box3 ends;
     ends.extend(mesh.positions[n.a]);
     ends.extend(mesh.positions[n.b]);
-    refresh_if_meets(ends);  // a vertex whose umbrella changed lies in a changed box
+    index.refresh_if_meets(ends);
     const BoundaryIndex& boundary = guard.boundary();
     if (!boundary.is_boundary_vertex(n.a) || !boundary.is_boundary_vertex(n.b)) continue;
 
@@ -100,10 +84,10 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     // The boundary faces of `remove` are replaced by the same faces with `keep` in its place; the
     // ones that contained both ends vanish. Every new face lies in the box of the old ones.
     const Box3 footprint = umbrella_box(remove);
-    refresh_if_meets(footprint);
+    index.refresh_if_meets(footprint);
     std::vector<int> removed(boundary.umbrella_begin(remove), boundary.umbrella_end(remove));
     auto centroid_distance = [&](const Tri& t) {
-      return target.closest((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0).distance;
+      return target.closest(centroid(mesh.positions, t)).distance;
     };
     // Where the front stopped short of T the old faces are farther already: no farther than they were.
     double allowed = options.max_face_distance;
@@ -116,9 +100,9 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     if (!guard.replacement_keeps_boundary_embedded(removed, added)) { ++stats.refused_intersection; continue; }
     if (!apply_edge_collapse(mesh, best)) { ++stats.refused_topology; continue; }
     ++stats.collapsed;
-    changed.push_back(footprint);
+    index.record_change(footprint);
   }
-  if (!changed.empty()) guard.rebuild();
+  index.finish();
   return stats;
 }
 

@@ -18,8 +18,7 @@ std::vector<int> faces_away(const TetMesh& mesh, const BoundaryIndex& boundary, 
   std::vector<int> away;
   for (int f = 0; f < boundary.num_faces(); ++f) {
     const Tri& t = boundary.face(f);
-    const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
-    if (closest.closest(centroid).distance > distance) away.push_back(f);
+    if (closest.closest(centroid(mesh.positions, t)).distance > distance) away.push_back(f);
   }
   return away;
 }

@@ -55,8 +55,7 @@ StragglerCollapseStats collapse_stragglers(TetMesh& mesh, MoveGuard& guard, cons
       reached = std::max(reached, kDistance);
       const std::vector<Tri> added = guard.boundary().umbrella_after_collapse(u, v);
       if (std::any_of(added.begin(), added.end(), [&](const Tri& t) {
-            const Vec3 centroid = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
-            return distance(centroid) > options.relaxation.max_face_distance;
+            return distance(centroid(mesh.positions, t)) > options.relaxation.max_face_distance;
           }))
         continue;
       reached = std::max(reached, kIntersection);

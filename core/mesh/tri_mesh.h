@@ -10,6 +10,9 @@ namespace advol {
 
 using Tri = std::array<int, 3>;
 
+// The centroid of triangle t of `points` (T's vertices, or M's positions for a boundary face).
+inline Vec3 centroid(const std::vector<Vec3>& points, const Tri& t) { return (points[t[0]] + points[t[1]] + points[t[2]]) / 3.0; }
+
 struct TriMesh {
   std::vector<Vec3> vertices;
   std::vector<Tri> faces;
