@@ -60,8 +60,42 @@ TEST_CASE("edge removal replaces the five tets around an edge by the six of a tr
     CHECK_FALSE(flip_edge_removal(fresh, 0, 1, {{0, 1, 2}, {0, 2, 3}}));              // too few
     CHECK_FALSE(flip_edge_removal(fresh, 0, 1, {{0, 1, 2}, {0, 2, 3}, {0, 2, 4}}));   // overlapping
     CHECK_FALSE(flip_edge_removal(fresh, 0, 1, {{0, 1, 2}, {0, 2, 3}, {1, 3, 4}}));   // crossing diagonals
-    CHECK_FALSE(flip_edge_removal(fresh, 0, 2, fan));                                 // a boundary edge
+    CHECK_FALSE(flip_edge_removal(fresh, 0, 2, fan));  // a boundary edge: its open ring holds 3 vertices
     CHECK(fresh.tets == tets);
+  }
+}
+
+TEST_CASE("edge removal of a boundary edge closes its open ring by the new boundary edge between the ring's ends", "[ops][flips]") {
+  TetMesh m = five_around_edge(2.0);
+  // Boundary edge 0-2 (apex to a pentagon corner): two tets, open ring from one pentagon neighbour of
+  // 2 through the bottom apex 1 to the other.
+  const EdgeRing ring = edge_ring(m, 0, 2);
+  REQUIRE(ring.ok);
+  REQUIRE_FALSE(ring.closed);
+  REQUIRE(ring.ring.size() == 3);
+  const int c = ring.ring.front(), d = ring.ring.back();
+  const double volume = m.total_volume();
+  const size_t boundary_faces = m.boundary_faces().size();
+  const double removed = std::abs((m.positions[2] - m.positions[0]).dot((m.positions[c] - m.positions[0]).cross(m.positions[d] - m.positions[0]))) / 6;
+  const OpResult r = flip_edge_removal(m, 0, 2, {{0, 1, 2}});
+  REQUIRE(r.applied);
+  CHECK(r.new_tets.size() == 2);
+  CHECK_FALSE(edge_exists(m, 0, 2));
+  CHECK(edge_exists(m, c, d));
+  REQUIRE(m.check_invariants().ok);
+  CHECK(m.boundary_faces().size() == boundary_faces);  // two faces out, two in
+  // The convex ball loses the tet (0, 2, c, d) under the old faces: a dent along the new edge cd.
+  CHECK(m.total_volume() == Approx(volume - removed));
+
+  SECTION("and the removal of the new edge cd restores 0-2 and the volume") {
+    const EdgeRing back = edge_ring(m, c, d);  // a boundary edge whose ring runs from 0 to 2
+    REQUIRE(back.ok);
+    REQUIRE_FALSE(back.closed);
+    CHECK(std::minmax(back.ring.front(), back.ring.back()) == std::minmax(0, 2));
+    REQUIRE(flip_edge_removal(m, c, d, {{0, 1, 2}}).applied);
+    CHECK(edge_exists(m, 0, 2));
+    REQUIRE(m.check_invariants().ok);
+    CHECK(m.total_volume() == Approx(volume));
   }
 }
 

@@ -93,8 +93,8 @@ OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::a
     return OpResult::refused(mesh.edge_shell(a, b).empty() ? OpRefusal::kNoSuchElement
                                                            : OpRefusal::kWrongConfiguration);
   }
-  const int n = static_cast<int>(er.ring.size());
-  if (!er.closed || n < 3 || static_cast<int>(triangles.size()) != n - 2)
+  const int n = static_cast<int>(er.ring.size());  // closed: n tets; open (a boundary edge): n - 1
+  if (n < 3 || static_cast<int>(triangles.size()) != n - 2)
     return OpResult::refused(OpRefusal::kWrongConfiguration);
   // A triangulation of the polygon uses each side once and each diagonal twice (n - 3 of them).
   std::map<std::pair<int, int>, int> uses;
@@ -124,6 +124,8 @@ OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::a
     if (!is_side(edge) && edge_exists(mesh, er.ring[edge.first], er.ring[edge.second]))
       return OpResult::refused(OpRefusal::kWouldDuplicate);
   if (n == 3 && face_exists(mesh, er.ring[0], er.ring[1], er.ring[2])) return OpResult::refused(OpRefusal::kWouldDuplicate);
+  // An open ring's closing side is the new boundary edge.
+  if (!er.closed && edge_exists(mesh, er.ring[0], er.ring[n - 1])) return OpResult::refused(OpRefusal::kWouldDuplicate);
   return apply(mesh, er.tets, fresh);
 }
 

@@ -31,6 +31,12 @@ OpResult flip_44(TetMesh& mesh, int a, int b, int c, int d);
 // (a, ri, rj, rk) and (b, ri, rk, rj). Refused unless the triangles triangulate the polygon (n - 2 of
 // them, every diagonal shared by two, every ring side used once), every new tet is positive and no
 // diagonal already is an edge of the mesh. n = 3 is flip_32, n = 4 with one diagonal flip_44.
+// A boundary edge ab (an open ring r0 .. r(n-1) of n - 1 tets, whose ends are the third vertices of
+// its two boundary faces) is removed the same way: the polygon's side r(n-1) r0 becomes a boundary
+// edge, with boundary faces (a, r0, r(n-1)) and (b, r(n-1), r0) in place of (a, b, r0) and
+// (a, b, r(n-1)); it must not be an edge yet. The boundary changes shape, so whether the new faces
+// may stand is the caller's to judge (core/advance/boundary_flips.h); n = 3 is flip_22 without its
+// coplanarity test.
 OpResult flip_edge_removal(TetMesh& mesh, int a, int b, const std::vector<std::array<int, 3>>& triangles);
 
 // 2-2: boundary edge ab with exactly two tets whose boundary faces are abc and abd (c, d in either
