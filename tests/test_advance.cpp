@@ -5,6 +5,7 @@
 
 #include "core/advance/advancing_volumes.h"
 #include "core/advance/boundary_fit.h"
+#include "core/advance/boundary_flips.h"
 #include "core/advance/boundary_needles.h"
 #include "core/advance/fronts.h"
 #include "core/advance/boundary_projection.h"
@@ -14,6 +15,7 @@
 #include "core/advance/straggler_collapse.h"
 #include "core/advance/worst_tet_relaxation.h"
 #include "core/ops/edge_sizing.h"
+#include "core/ops/local_topology.h"
 #include "core/quality/mesh_quality.h"
 #include "core/quality/tet_quality.h"
 #include "core/validate/self_intersections.h"
@@ -372,6 +374,98 @@ TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", 
     CHECK(s.collapsed == 0);
     CHECK(s.refused_distance > 0);
     CHECK(m.num_live_tets() == tets_before);
+  }
+}
+
+TEST_CASE("boundary flips turn an edge that is not Delaunay on M's boundary and keep M valid", "[advance]") {
+  const TriMesh far_target = sphere_surface(100);  // the guard's T: out of the way
+  const AabbTree tree(face_boxes(far_target));
+  FakeTarget unit_sphere;  // the distance check's T: the ball's own sphere
+  unit_sphere.distance = [](const Vec3& p) { return std::abs(p.norm() - 1.0); };
+  TetMesh m = test::tet_ball(2);
+  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  // A boundary vertex c slid along the sphere most of the way to the middle of its face's opposite
+  // edge ab: the angle at c opens up, and ab stops being Delaunay.
+  const Tri face = guard.boundary().face(0);
+  const int c = face[0], a = face[1], b = face[2];
+  const double radius = m.positions[c].norm();
+  const Vec3 middle = 0.5 * (m.positions[a] + m.positions[b]);
+  const Vec3 towards = (m.positions[c] + 0.9 * (middle - m.positions[c])).normalized() * radius;
+  REQUIRE(guard.move(c, towards, TargetCheck::kNone) == MoveOutcome::kAccepted);
+  REQUIRE(angle_at_deg(m.positions[c], m.positions[a], m.positions[b]) > 140);
+  const EdgeRing ring = edge_ring(m, a, b);
+  REQUIRE(ring.ok);
+  // The tets made of a or b and the ring's vertices: the ring's tets now, the flip's new tets after.
+  auto worst_on_ring = [&] {
+    double worst = 1;
+    for (int t = 0; t < m.tet_slots(); ++t) {
+      if (!m.alive(t)) continue;
+      int on_ring = 0, ends = 0;
+      for (int v : m.tets[t]) {
+        ends += v == a || v == b;
+        on_ring += std::find(ring.ring.begin(), ring.ring.end(), v) != ring.ring.end();
+      }
+      if (ends == 0 || ends + on_ring < 4) continue;
+      const Tet& x = m.tets[t];
+      worst = std::min(worst, tet_mean_ratio(m.positions[x[0]], m.positions[x[1]], m.positions[x[2]], m.positions[x[3]]));
+    }
+    return worst;
+  };
+  const double worst_before = worst_on_ring();
+  const std::vector<Tet> tets_before = m.tets;
+  BoundaryFlipOptions o;
+  o.max_normal_angle_deg = 30;
+  o.max_face_distance = 0.2;
+
+  SECTION("flipped, with better tets, a manifold embedded boundary and an index equal to a fresh one") {
+    const BoundaryFlipStats s = flip_boundary_edges(m, guard, unit_sphere, o);
+    CHECK(s.candidates >= 1);
+    CHECK(s.flipped >= 1);
+    CHECK_FALSE(edge_exists(m, a, b));
+    BoundaryIndex fresh;
+    fresh.build(m, 0.5);
+    REQUIRE(guard.boundary().num_faces() == fresh.num_faces());
+    for (int f = 0; f < fresh.num_faces(); ++f) CHECK(guard.boundary().face(f) == fresh.face(f));
+    REQUIRE(m.check_invariants().ok);
+    CHECK(mesh_quality(m).inverted == 0);
+    CHECK(worst_on_ring() > worst_before + o.min_gain);
+    CHECK(edge_exists(m, ring.ring.front(), ring.ring.back()));
+    const TriMesh boundary = m.boundary_surface();
+    CHECK(find_self_intersections(boundary.vertices, boundary.faces, std::vector<char>(boundary.faces.size(), 1), 1).pairs == 0);
+  }
+  SECTION("refused where the faces meet at a crease sharper than the angle allowed") {
+    o.max_normal_angle_deg = 0.01;  // the ball's neighbouring faces differ by more
+    const BoundaryFlipStats s = flip_boundary_edges(m, guard, unit_sphere, o);
+    CHECK(s.candidates == 0);
+    CHECK(m.tets == tets_before);
+  }
+  SECTION("without a gain refused, unless the new tets reach accept_mean_ratio") {
+    o.min_gain = 1;  // no flip can gain a whole unit of mean ratio
+    const BoundaryFlipStats refused = flip_boundary_edges(m, guard, unit_sphere, o);
+    CHECK(refused.flipped == 0);
+    CHECK(refused.refused_quality >= 1);
+    CHECK(m.tets == tets_before);
+    o.accept_mean_ratio = 0.05;
+    const BoundaryFlipStats accepted = flip_boundary_edges(m, guard, unit_sphere, o);
+    CHECK(accepted.flipped >= 1);
+    CHECK_FALSE(edge_exists(m, a, b));
+    REQUIRE(m.check_invariants().ok);
+    CHECK(worst_on_ring() >= o.accept_mean_ratio);
+  }
+  SECTION("refused where the new faces would stray from T farther than the faces they replace") {
+    std::vector<Vec3> centroids;  // a T through the centroids of M's current boundary faces only
+    for (int f = 0; f < guard.boundary().num_faces(); ++f) centroids.push_back(centroid(m.positions, guard.boundary().face(f)));
+    FakeTarget through_centroids;
+    through_centroids.distance = [&](const Vec3& p) {
+      for (const Vec3& x : centroids) if ((p - x).norm() < 1e-12) return 0.0;
+      return 1.0;
+    };
+    o.max_face_distance = 1e-9;
+    const BoundaryFlipStats s = flip_boundary_edges(m, guard, through_centroids, o);
+    CHECK(s.candidates >= 1);
+    CHECK(s.flipped == 0);
+    CHECK(s.refused_distance >= 1);
+    CHECK(m.tets == tets_before);
   }
 }
 

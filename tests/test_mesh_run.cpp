@@ -75,12 +75,18 @@ TEST_CASE("advol mesh converges on the sphere with the default config at a coars
   // One metrics row per iteration, and the resolved config beside the output.
   std::ifstream metrics(dir.file("sphere.metrics.jsonl"));
   int rows = 0;
+  long long loop_flips = 0;
   for (std::string line; std::getline(metrics, line);) {
     const auto row = nlohmann::json::parse(line);
     CHECK(row["inverted_tets"].get<int>() == 0);
+    const auto& flips = row["boundary_flips"];
+    CHECK(flips["flipped"].get<long long>() <= flips["candidates"].get<long long>());
+    loop_flips += flips["flipped"].get<long long>();
     ++rows;
   }
   CHECK(rows == summary["iterations"].get<int>());
+  // The summary's boundary flips: the loop's, per iteration in the metrics, plus the final rounds'.
+  CHECK(loop_flips <= summary["boundary_flips"]["flipped"].get<long long>());
   const auto resolved = read_json(dir.file("sphere.config.json"));
   CHECK(resolved["smoother"]["name"] == "quality");
   CHECK(resolved["target_edge_length"].get<double>() == 0.1);

@@ -114,6 +114,14 @@ AdvanceOptions coarse_loop_options(const AdvanceOptions& o, double k) {
 }
 
 // Lowers every vertex's local length to the sizing field's value where the vertex now is.
+BoundaryFlipOptions boundary_flip_options(const AdvanceOptions& o, double max_face_distance) {
+  BoundaryFlipOptions f;
+  f.max_normal_angle_deg = o.boundary_flip_angle_deg;
+  f.accept_mean_ratio = o.boundary_flip_accept_mean_ratio;
+  f.max_face_distance = max_face_distance;
+  return f;
+}
+
 void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
   std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
   for (int v = 0; v < mesh.num_vertices(); ++v)
@@ -286,6 +294,12 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     rep.refine = in.refinement.refine(mesh, loop.target_edge_length);
     mesh.compact();
     guard.rebuild();
+    if (o.boundary_flip_angle_deg > 0) {
+      // New faces within a chord's sagitta at the loop's length (see chord_distance below).
+      rep.boundary_flips = flip_boundary_edges(mesh, guard, in.queries.closest,
+                                               boundary_flip_options(o, 0.25 * loop.target_edge_length));
+      result.boundary_flips += rep.boundary_flips;
+    }
     rep.seconds.refine = since(t) + switch_seconds;
     switch_seconds = 0;
 
@@ -335,6 +349,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
   // the "faces away from T" test below.
   const double chord_distance = std::max(projection_reach, 0.25 * o.target_edge_length);
   const NeedleCollapseOptions needles{o.needle_collapse_angle_deg, chord_distance};
+  const BoundaryFlipOptions boundary_flips = boundary_flip_options(o, chord_distance);
   auto round_quality = [&] {
     const MeshQualityBrief q = mesh_quality_brief(mesh);
     result.final_round_quality.push_back({q.mean_sj, q.min_sj, q.min_dihedral_deg});
@@ -348,6 +363,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
         mesh.compact();  // collapsed vertices are left without tets
         guard.rebuild();
       }
+    }
+    if (o.boundary_flip_angle_deg > 0) {
+      result.boundary_flips += flip_boundary_edges(mesh, guard, in.queries.closest, boundary_flips);
     }
     in.smoother.smooth(mesh, guard);
     in.refinement.refine(mesh, o.target_edge_length);

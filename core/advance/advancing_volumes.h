@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "core/advance/boundary_flips.h"
 #include "core/advance/boundary_needles.h"
 #include "core/advance/boundary_projection.h"
 #include "core/advance/crease_fit.h"
@@ -97,6 +98,12 @@ struct AdvanceOptions {
   // In each final round, boundary triangles with an angle below this many degrees lose their shortest
   // edge (core/advance/boundary_needles.h). 0 = off (thesis).
   double needle_collapse_angle_deg = 0;
+  // After every refinement of the loop and in each final round (after the needles): boundary edges
+  // that are not Delaunay on M's boundary and whose faces' normals differ by at most this many degrees
+  // are flipped where the tets around get better or stay at least boundary_flip_accept_mean_ratio
+  // (core/advance/boundary_flips.h). 0 = off (thesis).
+  double boundary_flip_angle_deg = 0;
+  double boundary_flip_accept_mean_ratio = 0;  // 0: only flips that improve the worst tet
   // After the final edge removal: M's boundary goes onto T's creases (edges whose faces' normals
   // differ by more than this many degrees) and corners, under the pull's floors and the mesh's
   // worst tet (core/advance/crease_fit.h). 0 = off (thesis).
@@ -169,6 +176,7 @@ struct IterationReport {
   MoveGuard::Refusals advance_refusals;  // why advance attempts were refused (each halving counts)
   RefineStats refine;
   EarClosingStats ears;
+  BoundaryFlipStats boundary_flips;  // after the refinement
 };
 
 // Receives every iteration; returns false from on_iteration to stop the run (timeout, SIGINT, ...).
@@ -207,6 +215,7 @@ struct AdvanceResult {
   int iterations = 0;
   MoveStats projection_moves;
   NeedleCollapseStats needle_collapses;  // summed over the final rounds
+  BoundaryFlipStats boundary_flips;      // summed over the loop and the final rounds
   CreaseFitStats crease_fit;
   MoveStats reflex_snaps;  // the advance's moves onto reflex creases, over the loop
   int final_rounds = 0;                  // final rounds run (final_quality_passes, or fewer: final_rounds_min_gain)

@@ -76,6 +76,9 @@ MeshConfig parse_mesh_config(const nlohmann::json& json) {
   c.final_quality_passes = adv.integer("final_quality_passes", c.final_quality_passes, 0, 100);
   c.final_rounds_min_gain = adv.number("final_rounds_min_gain", c.final_rounds_min_gain, 0.0, 1.0);
   c.needle_collapse_angle = adv.number("needle_collapse_angle", c.needle_collapse_angle, 0.0, 60.0);
+  c.boundary_flip_angle = adv.number("boundary_flip_angle", c.boundary_flip_angle, 0.0, 90.0);
+  c.boundary_flip_accept_mean_ratio =
+      adv.number("boundary_flip_accept_mean_ratio", c.boundary_flip_accept_mean_ratio, 0.0, 1.0);
   c.crease_angle = adv.number("crease_angle", c.crease_angle, 0.0, 180.0);
   c.crease_reach = adv.number("crease_reach", c.crease_reach, 0.0, 2.0);
   c.corner_reach = adv.number("corner_reach", c.corner_reach, 0.0, 2.0);
@@ -179,7 +182,8 @@ nlohmann::json MeshConfig::resolved() const {
                    {"smoothing_after_refine", smoothing_after_refine}, {"project_at_end", project_at_end},
                    {"final_quality_passes", final_quality_passes},
                    {"final_rounds_min_gain", final_rounds_min_gain},
-                   {"needle_collapse_angle", needle_collapse_angle},
+                   {"needle_collapse_angle", needle_collapse_angle}, {"boundary_flip_angle", boundary_flip_angle},
+                   {"boundary_flip_accept_mean_ratio", boundary_flip_accept_mean_ratio},
                    {"crease_angle", crease_angle}, {"crease_reach", crease_reach}, {"corner_reach", corner_reach},
                    {"reflex_snap_after_stalled", reflex_snap_after_stalled}, {"reflex_snap_reach", reflex_snap_reach},
                    {"reflex_snap_min_line", reflex_snap_min_line},

@@ -39,6 +39,8 @@ struct MeshConfig {
   int final_quality_passes = 0;
   double final_rounds_min_gain = 0;  // stop the final rounds after one that changes mean SJ less; 0: all rounds
   double needle_collapse_angle = 0;  // degrees; 0: off (thesis)
+  double boundary_flip_angle = 0;    // degrees between the faces' normals; 0: off (thesis)
+  double boundary_flip_accept_mean_ratio = 0;  // flips kept without a gain at this worst tet; 0: never
   double crease_angle = 0;           // degrees; 0: off (thesis)
   double crease_reach = 1.0, corner_reach = 1.0;  // x l
   int reflex_snap_after_stalled = 0;  // 0: off

@@ -37,5 +37,6 @@ nlohmann::json iteration_metrics(const IterationReport& report, const TetMesh& m
 
 // {"accepted", "bisected", "undone"}: how a batch of guarded moves went.
 nlohmann::json move_stats_json(const MoveStats& moves);
+nlohmann::json boundary_flip_stats_json(const BoundaryFlipStats& flips);
 
 }  // namespace advol

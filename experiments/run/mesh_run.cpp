@@ -134,6 +134,8 @@ AdvanceOptions advance_options(const MeshConfig& config, double l, double d, dou
   o.final_quality_passes = config.final_quality_passes;
   o.final_rounds_min_gain = config.final_rounds_min_gain;
   o.needle_collapse_angle_deg = config.needle_collapse_angle;
+  o.boundary_flip_angle_deg = config.boundary_flip_angle;
+  o.boundary_flip_accept_mean_ratio = config.boundary_flip_accept_mean_ratio;
   o.crease_angle_deg = config.crease_angle;
   o.crease_reach = config.crease_reach;
   o.corner_reach = config.corner_reach;
@@ -382,6 +384,7 @@ MeshRunOutcome run_mesh(const MeshRunPaths& paths, const MeshConfig& config, con
                             {"refused_quality", result.needle_collapses.refused_quality},
                             {"refused_distance", result.needle_collapses.refused_distance},
                             {"refused_intersection", result.needle_collapses.refused_intersection}}},
+      {"boundary_flips", boundary_flip_stats_json(result.boundary_flips)},
       {"projection_moves", move_stats_json(result.projection_moves)},
       {"far_face_splits", result.far_face_splits},
       {"final_peels", result.final_peels},
