@@ -303,14 +303,27 @@ TEST_CASE("start shapes are valid balls with the requested bounding-box diagonal
   CHECK(t.boundary_surface().bounding_box().diagonal() == Approx(0.5));
 }
 
-TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", "[advance]") {
-  const TriMesh far_target = sphere_surface(100);  // the guard's T: out of the way
-  const AabbTree tree(face_boxes(far_target));
-  FakeTarget unit_sphere;  // the distance check's T: the ball's own sphere
-  unit_sphere.distance = [](const Vec3& p) { return std::abs(p.norm() - 1.0); };
+namespace {
+
+// A tet ball (level 2) under a guard whose T is far out of the way, and the ball's own sphere as the
+// T that the distance checks of the boundary edits read.
+struct BallOnItsSphere {
+  TriMesh far_target = sphere_surface(100);
+  AabbTree tree{face_boxes(far_target)};
+  FakeTarget unit_sphere;
   TetMesh m = test::tet_ball(2);
+  MoveGuard guard{m, far_target, tree, 0.5, GuardOptions{8}};
+  BallOnItsSphere() { unit_sphere.distance = [](const Vec3& p) { return std::abs(p.norm() - 1.0); }; }
+};
+
+}  // namespace
+
+TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", "[advance]") {
+  BallOnItsSphere ball;
+  TetMesh& m = ball.m;
+  MoveGuard& guard = ball.guard;
+  const FakeTarget& unit_sphere = ball.unit_sphere;
   // A boundary vertex slid 90% of the way to a boundary neighbour: its faces on that edge turn into needles.
-  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
   const int v = guard.boundary().boundary_vertices().front();
   const int u = guard.boundary().boundary_neighbours(v).front();
   const Vec3 towards = m.positions[v] + 0.9 * (m.positions[u] - m.positions[v]);
@@ -321,8 +334,8 @@ TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", 
 
   SECTION("collapsed when the new faces stay near T") {
     const NeedleCollapseStats s = collapse_boundary_needles(m, guard, unit_sphere, {20.0, 0.2});
-    CHECK(s.needles > 0);
-    CHECK(s.collapsed >= 1);
+    CHECK(s.candidates > 0);
+    CHECK(s.applied >= 1);
     BoundaryIndex fresh;  // the index is rebuilt lazily inside; on return it is M's boundary
     fresh.build(m, 0.5);
     REQUIRE(guard.boundary().num_faces() == fresh.num_faces());
@@ -350,7 +363,7 @@ TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", 
     }
     REQUIRE(slid.size() == 4);
     const NeedleCollapseStats s = collapse_boundary_needles(m, guard, unit_sphere, {20.0, 0.2});
-    CHECK(s.collapsed >= 3);
+    CHECK(s.applied >= 3);
     m.compact();
     REQUIRE(m.check_invariants().ok);
     CHECK(mesh_quality(m).inverted == 0);
@@ -370,20 +383,18 @@ TEST_CASE("needle collapse removes a thin boundary triangle and keeps M valid", 
       return 1.0;
     };
     const NeedleCollapseStats s = collapse_boundary_needles(m, guard, through_centroids, {20.0, 1e-9});
-    CHECK(s.needles > 0);
-    CHECK(s.collapsed == 0);
+    CHECK(s.candidates > 0);
+    CHECK(s.applied == 0);
     CHECK(s.refused_distance > 0);
     CHECK(m.num_live_tets() == tets_before);
   }
 }
 
 TEST_CASE("boundary flips turn an edge that is not Delaunay on M's boundary and keep M valid", "[advance]") {
-  const TriMesh far_target = sphere_surface(100);  // the guard's T: out of the way
-  const AabbTree tree(face_boxes(far_target));
-  FakeTarget unit_sphere;  // the distance check's T: the ball's own sphere
-  unit_sphere.distance = [](const Vec3& p) { return std::abs(p.norm() - 1.0); };
-  TetMesh m = test::tet_ball(2);
-  MoveGuard guard(m, far_target, tree, 0.5, GuardOptions{8});
+  BallOnItsSphere ball;
+  TetMesh& m = ball.m;
+  MoveGuard& guard = ball.guard;
+  const FakeTarget& unit_sphere = ball.unit_sphere;
   // A boundary vertex c slid along the sphere most of the way to the middle of its face's opposite
   // edge ab: the angle at c opens up, and ab stops being Delaunay.
   const Tri face = guard.boundary().face(0);
@@ -420,7 +431,7 @@ TEST_CASE("boundary flips turn an edge that is not Delaunay on M's boundary and 
   SECTION("flipped, with better tets, a manifold embedded boundary and an index equal to a fresh one") {
     const BoundaryFlipStats s = flip_boundary_edges(m, guard, unit_sphere, o);
     CHECK(s.candidates >= 1);
-    CHECK(s.flipped >= 1);
+    CHECK(s.applied >= 1);
     CHECK_FALSE(edge_exists(m, a, b));
     BoundaryIndex fresh;
     fresh.build(m, 0.5);
@@ -442,12 +453,12 @@ TEST_CASE("boundary flips turn an edge that is not Delaunay on M's boundary and 
   SECTION("without a gain refused, unless the new tets reach accept_mean_ratio") {
     o.min_gain = 1;  // no flip can gain a whole unit of mean ratio
     const BoundaryFlipStats refused = flip_boundary_edges(m, guard, unit_sphere, o);
-    CHECK(refused.flipped == 0);
+    CHECK(refused.applied == 0);
     CHECK(refused.refused_quality >= 1);
     CHECK(m.tets == tets_before);
     o.accept_mean_ratio = 0.05;
     const BoundaryFlipStats accepted = flip_boundary_edges(m, guard, unit_sphere, o);
-    CHECK(accepted.flipped >= 1);
+    CHECK(accepted.applied >= 1);
     CHECK_FALSE(edge_exists(m, a, b));
     REQUIRE(m.check_invariants().ok);
     CHECK(worst_on_ring() >= o.accept_mean_ratio);
@@ -463,7 +474,7 @@ TEST_CASE("boundary flips turn an edge that is not Delaunay on M's boundary and 
     o.max_face_distance = 1e-9;
     const BoundaryFlipStats s = flip_boundary_edges(m, guard, through_centroids, o);
     CHECK(s.candidates >= 1);
-    CHECK(s.flipped == 0);
+    CHECK(s.applied == 0);
     CHECK(s.refused_distance >= 1);
     CHECK(m.tets == tets_before);
   }

@@ -359,7 +359,7 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     if (o.needle_collapse_angle_deg > 0) {
       const NeedleCollapseStats s = collapse_boundary_needles(mesh, guard, in.queries.closest, needles);
       result.needle_collapses += s;
-      if (s.collapsed > 0) {
+      if (s.applied > 0) {
         mesh.compact();  // collapsed vertices are left without tets
         guard.rebuild();
       }

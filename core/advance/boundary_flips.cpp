@@ -138,7 +138,7 @@ BoundaryFlipStats flip_boundary_edges(TetMesh& mesh, MoveGuard& guard, const Clo
     if (centroid_distance(added[0]) > allowed || centroid_distance(added[1]) > allowed) { ++stats.refused_distance; continue; }
     if (!guard.replacement_keeps_boundary_embedded(removed, added)) { ++stats.refused_intersection; continue; }
     if (!flip_edge_removal(mesh, a, b, best.triangles)) { ++stats.refused_topology; continue; }
-    ++stats.flipped;
+    ++stats.applied;
     index.record_change(footprint);
   }
   index.finish();

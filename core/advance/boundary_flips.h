@@ -19,6 +19,7 @@
 //
 // Deterministic: candidates by (angle sum, descending; then ids); each is judged on the boundary as
 // the flips before it left it (the guard's index is rebuilt lazily, core/advance/lazy_index_rebuild.h).
+#include "core/advance/boundary_edit_stats.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
@@ -33,21 +34,13 @@ struct BoundaryFlipOptions {
   // A flip whose new tets' worst mean ratio is at least this is accepted without a gain (0: never).
   // Why: a flip that brings M's boundary nearer to Delaunay gives the smoothing that follows better
   // faces to stand on, even where the tets around it do not gain at once (session 34, all 35 models
-  // at l = 2%: mean SJ median 0.7194 -> 0.7329 with 0.3 in the loop and the final rounds).
+  // at l = 2%, 30 degrees, flips in the loop and the final rounds: mean SJ median 0.7194 without
+  // flips, 0.7285 with gains only, 0.7329 with 0.3, 0.7350 with 0.4 (one retry), 0.7256 with 0.2
+  // (three retries)).
   double accept_mean_ratio = 0;
 };
 
-struct BoundaryFlipStats {
-  long long candidates = 0;
-  long long flipped = 0;
-  long long refused_topology = 0, refused_quality = 0, refused_distance = 0, refused_intersection = 0;
-  BoundaryFlipStats& operator+=(const BoundaryFlipStats& o) {
-    candidates += o.candidates; flipped += o.flipped; refused_topology += o.refused_topology;
-    refused_quality += o.refused_quality; refused_distance += o.refused_distance;
-    refused_intersection += o.refused_intersection;
-    return *this;
-  }
-};
+using BoundaryFlipStats = BoundaryEditStats;
 
 BoundaryFlipStats flip_boundary_edges(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& target,
                                       const BoundaryFlipOptions& options);

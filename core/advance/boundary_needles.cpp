@@ -44,7 +44,7 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
                                               const NeedleCollapseOptions& options) {
   NeedleCollapseStats stats;
   const std::vector<Needle> needles = find_needles(mesh, guard.boundary(), options.max_angle_deg);
-  stats.needles = static_cast<long long>(needles.size());
+  stats.candidates = static_cast<long long>(needles.size());
   LazyIndexRebuild index(guard);  // a collapse's faces all lie in the box of its old umbrella
   auto umbrella_box = [&](int v) {
     Box3 box;
@@ -99,7 +99,7 @@ NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, c
     }
     if (!guard.replacement_keeps_boundary_embedded(removed, added)) { ++stats.refused_intersection; continue; }
     if (!apply_edge_collapse(mesh, best)) { ++stats.refused_topology; continue; }
-    ++stats.collapsed;
+    ++stats.applied;
     index.record_change(footprint);
   }
   index.finish();

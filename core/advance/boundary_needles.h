@@ -14,6 +14,7 @@
 //
 // Deterministic: candidates by (smallest angle, sorted ids); each is judged on the boundary as the
 // collapses before it left it (the guard's index is rebuilt where they changed it, and on return).
+#include "core/advance/boundary_edit_stats.h"
 #include "core/advance/move_guard.h"
 #include "core/interfaces/target_queries.h"
 #include "core/mesh/tet_mesh.h"
@@ -25,17 +26,7 @@ struct NeedleCollapseOptions {
   double max_face_distance = 0;   // absolute; new boundary faces' centroids must be this near T
 };
 
-struct NeedleCollapseStats {
-  long long needles = 0;  // candidate edges
-  long long collapsed = 0;
-  long long refused_topology = 0, refused_quality = 0, refused_distance = 0, refused_intersection = 0;
-  NeedleCollapseStats& operator+=(const NeedleCollapseStats& o) {
-    needles += o.needles; collapsed += o.collapsed; refused_topology += o.refused_topology;
-    refused_quality += o.refused_quality; refused_distance += o.refused_distance;
-    refused_intersection += o.refused_intersection;
-    return *this;
-  }
-};
+using NeedleCollapseStats = BoundaryEditStats;  // candidates: the needles' shortest edges
 
 NeedleCollapseStats collapse_boundary_needles(TetMesh& mesh, MoveGuard& guard, const ClosestPointQuery& target,
                                               const NeedleCollapseOptions& options);

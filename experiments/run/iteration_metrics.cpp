@@ -30,8 +30,8 @@ nlohmann::json move_stats_json(const MoveStats& m) {
   return nlohmann::json{{"accepted", m.accepted}, {"bisected", m.bisected}, {"undone", m.undone}};
 }
 
-nlohmann::json boundary_flip_stats_json(const BoundaryFlipStats& f) {
-  return {{"candidates", f.candidates}, {"flipped", f.flipped}, {"refused_topology", f.refused_topology},
+nlohmann::json boundary_edit_stats_json(const BoundaryEditStats& f, const char* candidates, const char* applied) {
+  return {{candidates, f.candidates}, {applied, f.applied}, {"refused_topology", f.refused_topology},
           {"refused_quality", f.refused_quality}, {"refused_distance", f.refused_distance},
           {"refused_intersection", f.refused_intersection}};
 }
@@ -57,7 +57,7 @@ nlohmann::json iteration_metrics(const IterationReport& r, const TetMesh& mesh, 
                 {"merged", r.ears.merged},
                 {"refused_shape", r.ears.refused_shape}, {"refused_topology", r.ears.refused_topology},
                 {"refused_boundary", r.ears.refused_boundary}, {"refused_target", r.ears.refused_target}}},
-      {"boundary_flips", boundary_flip_stats_json(r.boundary_flips)},
+      {"boundary_flips", boundary_edit_stats_json(r.boundary_flips, "candidates", "flipped")},
       {"smooth_moves", move_stats_json(r.smooth_moves)},
       {"advance_refusals", {{"inverted", r.advance_refusals.inverted},
                             {"self_intersection", r.advance_refusals.self_intersection},

@@ -37,6 +37,7 @@ nlohmann::json iteration_metrics(const IterationReport& report, const TetMesh& m
 
 // {"accepted", "bisected", "undone"}: how a batch of guarded moves went.
 nlohmann::json move_stats_json(const MoveStats& moves);
-nlohmann::json boundary_flip_stats_json(const BoundaryFlipStats& flips);
+// Keys for the candidates and the applied edits given: "needles"/"collapsed", "candidates"/"flipped".
+nlohmann::json boundary_edit_stats_json(const BoundaryEditStats& edits, const char* candidates, const char* applied);
 
 }  // namespace advol
