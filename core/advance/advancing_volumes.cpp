@@ -295,9 +295,13 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
     mesh.compact();
     guard.rebuild();
     if (o.boundary_flip_angle_deg > 0) {
-      // New faces within a chord's sagitta at the loop's length (see chord_distance below).
+      // New faces within the loop's length of T: most of the loop's flips are on the moving front,
+      // whose faces are far from T anyway, and the final rounds' tighter bound (chord_distance, below)
+      // refused 40-50% of the candidates there (session 34, all 35 models at l = 2%: with l instead
+      // of l/4 here, mean SJ median 0.7354 -> 0.7372, no retries instead of one, Hausdorff median
+      // 0.607 -> 0.619%).
       rep.boundary_flips = flip_boundary_edges(mesh, guard, in.queries.closest,
-                                               boundary_flip_options(o, 0.25 * loop.target_edge_length));
+                                               boundary_flip_options(o, loop.target_edge_length));
       result.boundary_flips += rep.boundary_flips;
     }
     rep.seconds.refine = since(t) + switch_seconds;
