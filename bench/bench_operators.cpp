@@ -1,11 +1,13 @@
 // Cost of the local mesh operators and of one pass of the passes built on them: edge splits, collapse, flips
 // (each timed with its inverse so the mesh returns to where it started), red refinement around one
-// long edge, one guarded vertex move against the target, one smoothing pass, one quality-flip pass.
+// long edge, one guarded vertex move against the target, one smoothing pass, one quality-flip pass,
+// one pass of boundary edge flips.
 // Operators that have no cheap inverse run on a fresh copy made with the timer paused.
 // Run: build/bench/advol_bench --benchmark_filter=Op
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "../tests/mesh_builders.h"
+#include "core/advance/boundary_flips.h"
 #include "core/advance/move_guard.h"
 #include "core/geometry/aabb_tree.h"
 #include "core/geometry/predicates.h"
@@ -281,3 +284,83 @@ static void BM_OpQualityFlipsPass(benchmark::State& state) {
   state.counters["tets"] = original.num_live_tets();
 }
 BENCHMARK(BM_OpQualityFlipsPass)->Unit(benchmark::kMillisecond);
+
+namespace {
+
+// T for the boundary flips' distance test: the sphere through the ball's boundary vertices, exact.
+struct SphereTarget : ClosestPointQuery {
+  Vec3 centre;
+  double radius = 1;
+  ClosestPoint closest(const Vec3& p) const override {
+    ClosestPoint c;
+    c.point = centre + radius * (p - centre).normalized();
+    c.distance = std::abs((p - centre).norm() - radius);
+    c.face = 0;
+    return c;
+  }
+  ClosestPoint closest_within(const Vec3& p, double max_distance) const override {
+    ClosestPoint c = closest(p);
+    if (c.distance > max_distance) c.face = -1;
+    return c;
+  }
+};
+
+// The ball in the sphere with every boundary vertex slid along its sphere by up to 30% of the mean
+// boundary edge (a slide that would invert a tet is skipped): many boundary edges stop being Delaunay.
+const TetMesh& jittered_boundary_ball() {
+  static const TetMesh m = [] {
+    const BallInSphere& b = ball_in_sphere();
+    TetMesh j = b.mesh;
+    const Box3 box = b.target.bounding_box();
+    const Vec3 centre = 0.5 * (box.lo + box.hi);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int v = 0; v < j.num_vertices(); ++v) {
+      if (!j.is_boundary_vertex(v)) continue;
+      const Vec3 old = j.positions[v];
+      const double radius = (old - centre).norm();
+      const Vec3 slid = old + 0.3 * b.edge * Vec3(u(rng), u(rng), u(rng));
+      j.positions[v] = centre + radius * (slid - centre).normalized();
+      for (int t : j.vertex_star(v)) {
+        const Tet& q = j.tets[t];
+        if (orient3d(j.positions[q[0]], j.positions[q[1]], j.positions[q[2]], j.positions[q[3]]) <= 0) {
+          j.positions[v] = old;
+          break;
+        }
+      }
+    }
+    return j;
+  }();
+  return m;
+}
+
+}  // namespace
+
+// One flip_boundary_edges pass with default.json's settings (45 degrees, mean ratio 0.3, new faces
+// within one boundary edge of T) on a fresh copy (copy and guard rebuild not timed).
+static void BM_OpBoundaryFlipsPass(benchmark::State& state) {
+  const BallInSphere& b = ball_in_sphere();
+  const TetMesh& original = jittered_boundary_ball();
+  SphereTarget sphere;
+  const Box3 box = b.target.bounding_box();
+  sphere.centre = 0.5 * (box.lo + box.hi);
+  sphere.radius = 0.4 * std::min({(box.hi - box.lo).x(), (box.hi - box.lo).y(), (box.hi - box.lo).z()});
+  TetMesh m = original;
+  MoveGuard guard(m, b.target, b.tree, b.edge, GuardOptions{});
+  BoundaryFlipOptions o;
+  o.max_normal_angle_deg = 45;
+  o.accept_mean_ratio = 0.3;
+  o.max_face_distance = b.edge;
+  BoundaryFlipStats last;
+  for (auto _ : state) {
+    state.PauseTiming();
+    m = original;  // same object: the guard's reference stays valid
+    guard.rebuild();
+    state.ResumeTiming();
+    last = flip_boundary_edges(m, guard, sphere, o);
+  }
+  state.counters["candidates"] = static_cast<double>(last.candidates);
+  state.counters["flips"] = static_cast<double>(last.applied);
+  state.counters["boundary_faces"] = guard.boundary().num_faces();
+}
+BENCHMARK(BM_OpBoundaryFlipsPass)->Unit(benchmark::kMillisecond);
