@@ -463,6 +463,30 @@ TEST_CASE("boundary flips turn an edge that is not Delaunay on M's boundary and 
     REQUIRE(m.check_invariants().ok);
     CHECK(worst_on_ring() >= o.accept_mean_ratio);
   }
+  SECTION("with avoid_target, refused where a new face would cross T, and flipped without it") {
+    // T: a tiny triangle across the middle of the new edge cd, square to it. It meets both new faces
+    // (they hold cd) and neither old one.
+    const Vec3 pc = m.positions[ring.ring.front()], pd = m.positions[ring.ring.back()];
+    const Vec3 mid = 0.5 * (pc + pd), axis = (pd - pc).normalized();
+    Vec3 u = axis.cross(Vec3(0, 0, 1));
+    if (u.norm() < 0.1) u = axis.cross(Vec3(1, 0, 0));
+    u.normalize();
+    const Vec3 w = axis.cross(u);
+    const double r = 1e-3 * (pd - pc).norm();
+    TriMesh wall;
+    wall.vertices = {mid + r * u, mid - 0.5 * r * u + 0.866 * r * w, mid - 0.5 * r * u - 0.866 * r * w};
+    wall.faces = {Tri{0, 1, 2}};
+    const AabbTree wall_tree(face_boxes(wall));
+    MoveGuard walled(m, wall, wall_tree, 0.5, GuardOptions{8});
+    o.avoid_target = true;
+    const BoundaryFlipStats refused = flip_boundary_edges(m, walled, unit_sphere, o);
+    CHECK(edge_exists(m, a, b));
+    CHECK(refused.refused_intersection >= 1);
+    o.avoid_target = false;
+    flip_boundary_edges(m, walled, unit_sphere, o);
+    CHECK_FALSE(edge_exists(m, a, b));
+    REQUIRE(m.check_invariants().ok);
+  }
   SECTION("refused where the new faces would stray from T farther than the faces they replace") {
     std::vector<Vec3> centroids;  // a T through the centroids of M's current boundary faces only
     for (int f = 0; f < guard.boundary().num_faces(); ++f) centroids.push_back(centroid(m.positions, guard.boundary().face(f)));

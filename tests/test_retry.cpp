@@ -92,11 +92,13 @@ TEST_CASE("a converged attempt under the floors is retried, and of converged one
 
 TEST_CASE("a run whose first attempt stalls runs its retries and keeps the best, recorded in summary and metrics", "[mesh]") {
   // angel1 at l = 4% with pits left open (advance.ear_fill_pits false; with them filled it converges
-  // at once since session 30): the first attempt stalls on this build (4 vertices away from T).
+  // at once since session 30) and without the boundary flips (with them it converges at once since
+  // session 34): the first attempt stalls on this build (4 vertices away from T).
   test::TempDir dir;
   const std::string out = dir.file("angel1.mesh");
   const int code = test::run_advol("mesh '" + test::mesh_path("thesis_extra/angel1.obj") + "' -o '" + out +
-                                   "' --set target_edge_length=0.04 --set advance.ear_fill_pits=false --quiet",
+                                   "' --set target_edge_length=0.04 --set advance.ear_fill_pits=false"
+                                   " --set advance.boundary_flip_angle=0 --quiet",
                                    dir.file("log.txt"));
   REQUIRE((code == 0 || code == 3));
   std::ifstream summary_file(dir.file("angel1.summary.json"));

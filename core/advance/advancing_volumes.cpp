@@ -300,8 +300,9 @@ AdvanceResult advance_volumes(const AdvanceInputs& in, const AdvanceOptions& o, 
       // refused 40-50% of the candidates there (session 34, all 35 models at l = 2%: with l instead
       // of l/4 here, mean SJ median 0.7354 -> 0.7372, no retries instead of one, Hausdorff median
       // 0.607 -> 0.619%).
-      rep.boundary_flips = flip_boundary_edges(mesh, guard, in.queries.closest,
-                                               boundary_flip_options(o, loop.target_edge_length));
+      BoundaryFlipOptions flips = boundary_flip_options(o, loop.target_edge_length);
+      flips.avoid_target = true;  // the front moves on from these faces
+      rep.boundary_flips = flip_boundary_edges(mesh, guard, in.queries.closest, flips);
       result.boundary_flips += rep.boundary_flips;
     }
     rep.seconds.refine = since(t) + switch_seconds;

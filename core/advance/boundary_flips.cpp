@@ -136,7 +136,11 @@ BoundaryFlipStats flip_boundary_edges(TetMesh& mesh, MoveGuard& guard, const Clo
     const double allowed = std::max({options.max_face_distance, centroid_distance(boundary.face(e.f)),
                                      centroid_distance(boundary.face(e.g))});
     if (centroid_distance(added[0]) > allowed || centroid_distance(added[1]) > allowed) { ++stats.refused_distance; continue; }
-    if (!guard.replacement_keeps_boundary_embedded(removed, added)) { ++stats.refused_intersection; continue; }
+    if (!guard.replacement_keeps_boundary_embedded(removed, added) ||
+        (options.avoid_target && !guard.triangles_avoid_target(added))) {
+      ++stats.refused_intersection;
+      continue;
+    }
     if (!flip_edge_removal(mesh, a, b, best.triangles)) { ++stats.refused_topology; continue; }
     ++stats.applied;
     index.record_change(footprint);

@@ -14,8 +14,8 @@
 // never flipped: the chord cd would cut it off), the new tets' worst mean ratio beats the old ones'
 // by min_gain or reaches accept_mean_ratio, the new faces' centroids are within max_face_distance of
 // T or no farther than the old faces' (the needle collapse's rule, core/advance/boundary_needles.h),
-// and the new faces keep M's boundary free of self-intersections (the move guard's exact tests). No
-// vertex moves.
+// and the new faces keep M's boundary free of self-intersections and, with avoid_target, clear of T
+// (the move guard's exact tests). No vertex moves.
 //
 // Deterministic: candidates by (angle sum, descending; then ids); each is judged on the boundary as
 // the flips before it left it (the guard's index is rebuilt lazily, core/advance/lazy_index_rebuild.h).
@@ -38,6 +38,11 @@ struct BoundaryFlipOptions {
   // flips, 0.7285 with gains only, 0.7329 with 0.3, 0.7350 with 0.4 (one retry), 0.7256 with 0.2
   // (three retries)).
   double accept_mean_ratio = 0;
+  // The new faces must not cross T (exact, the guard's test; touching counts). The loop needs it:
+  // where ab is a valley of M the flip adds the tet abcd to M, and a chord cd through T's wall lets
+  // the front out of T (session 34, l = 1%: blade and sphinx filled 12x and 2.5x T's volume without
+  // it). Off in the final rounds, whose vertices lie on T (every new face would touch it).
+  bool avoid_target = false;
 };
 
 using BoundaryFlipStats = BoundaryEditStats;
