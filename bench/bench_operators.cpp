@@ -237,6 +237,15 @@ BENCHMARK(BM_OpQualitySmootherPass)->Unit(benchmark::kMillisecond);
 
 namespace {
 
+// Whether every tet around v is positively oriented (exact): a jitter that inverts one is undone.
+bool star_positive(const TetMesh& m, int v) {
+  for (int t : m.vertex_star(v)) {
+    const Tet& q = m.tets[t];
+    if (orient3d(m.positions[q[0]], m.positions[q[1]], m.positions[q[2]], m.positions[q[3]]) <= 0) return false;
+  }
+  return true;
+}
+
 // ball3() with every interior vertex moved by up to 40% of the shortest edge (a move that would
 // invert a tet is skipped), so many tets fall below the quality-flip threshold.
 const TetMesh& jittered_ball() {
@@ -253,13 +262,7 @@ const TetMesh& jittered_ball() {
       if (j.is_boundary_vertex(v)) continue;
       const Vec3 old = j.positions[v];
       j.positions[v] = old + 0.4 * shortest * Vec3(u(rng), u(rng), u(rng));
-      for (int t : j.vertex_star(v)) {
-        const Tet& q = j.tets[t];
-        if (orient3d(j.positions[q[0]], j.positions[q[1]], j.positions[q[2]], j.positions[q[3]]) <= 0) {
-          j.positions[v] = old;
-          break;
-        }
-      }
+      if (!star_positive(j, v)) j.positions[v] = old;
     }
     return j;
   }();
@@ -321,13 +324,7 @@ const TetMesh& jittered_boundary_ball() {
       const double radius = (old - centre).norm();
       const Vec3 slid = old + 0.3 * b.edge * Vec3(u(rng), u(rng), u(rng));
       j.positions[v] = centre + radius * (slid - centre).normalized();
-      for (int t : j.vertex_star(v)) {
-        const Tet& q = j.tets[t];
-        if (orient3d(j.positions[q[0]], j.positions[q[1]], j.positions[q[2]], j.positions[q[3]]) <= 0) {
-          j.positions[v] = old;
-          break;
-        }
-      }
+      if (!star_positive(j, v)) j.positions[v] = old;
     }
     return j;
   }();
@@ -336,8 +333,9 @@ const TetMesh& jittered_boundary_ball() {
 
 }  // namespace
 
-// One flip_boundary_edges pass with default.json's settings (45 degrees, mean ratio 0.3, new faces
-// within one boundary edge of T) on a fresh copy (copy and guard rebuild not timed).
+// One flip_boundary_edges pass with the loop's settings in default.json (45 degrees, mean ratio 0.3,
+// new faces within one boundary edge of T and clear of sphere.obj) on a fresh copy (copy and guard
+// rebuild not timed).
 static void BM_OpBoundaryFlipsPass(benchmark::State& state) {
   const BallInSphere& b = ball_in_sphere();
   const TetMesh& original = jittered_boundary_ball();
@@ -351,6 +349,7 @@ static void BM_OpBoundaryFlipsPass(benchmark::State& state) {
   o.max_normal_angle_deg = 45;
   o.accept_mean_ratio = 0.3;
   o.max_face_distance = b.edge;
+  o.avoid_target = true;  // as in the loop
   BoundaryFlipStats last;
   for (auto _ : state) {
     state.PauseTiming();
