@@ -113,7 +113,7 @@ AdvanceOptions coarse_loop_options(const AdvanceOptions& o, double k) {
   return loop;
 }
 
-// Lowers every vertex's local length to the sizing field's value where the vertex now is.
+// The boundary flips' options from the run's, with the bound on the new faces' distance to T.
 BoundaryFlipOptions boundary_flip_options(const AdvanceOptions& o, double max_face_distance) {
   BoundaryFlipOptions f;
   f.max_normal_angle_deg = o.boundary_flip_angle_deg;
@@ -122,6 +122,7 @@ BoundaryFlipOptions boundary_flip_options(const AdvanceOptions& o, double max_fa
   return f;
 }
 
+// Lowers every vertex's local length to the sizing field's value where the vertex now is.
 void apply_sizing(TetMesh& mesh, const SizingField& sizing) {
   std::vector<double>& scale = mesh.vertex_attributes.get_or_add(kSizeScaleAttribute, 1.0);
   for (int v = 0; v < mesh.num_vertices(); ++v)
